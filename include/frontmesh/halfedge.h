@@ -63,6 +63,9 @@ class HalfEdgeMesh {
   // Lawson's flips until every edge is locally Delaunay; edges without a twin never flip.
   // Returns the number of flips.
   std::size_t make_delaunay();
+  // The same, starting from the edges of the stars of the given vertices only (after moving
+  // them: a move can only spoil the edges of the moved vertex's star).
+  std::size_t make_delaunay_around(const std::vector<std::uint32_t>& vertices);
 
   // Calls f(e) for every outgoing half-edge of v, counter-clockwise.
   template <class F>
@@ -84,6 +87,7 @@ class HalfEdgeMesh {
 
  private:
   void rebuild_outgoing();
+  std::size_t lawson(std::vector<std::uint32_t>& stack);
   std::vector<Vec2> points_;
   std::vector<std::uint32_t> origin_, twin_, outgoing_;
   std::vector<std::uint8_t> boundary_vertex_;

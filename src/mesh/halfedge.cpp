@@ -120,6 +120,22 @@ std::size_t HalfEdgeMesh::make_delaunay() {
   for (std::uint32_t e = 0; e < origin_.size(); ++e) {
     if (twin_[e] != kNone && e < twin_[e]) stack.push_back(e);
   }
+  return lawson(stack);
+}
+
+std::size_t HalfEdgeMesh::make_delaunay_around(const std::vector<std::uint32_t>& vertices) {
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t v : vertices) {
+    for_outgoing(v, [&](std::uint32_t e) {
+      if (twin_[e] != kNone) stack.push_back(e);
+      std::uint32_t rim = next(e);
+      if (twin_[rim] != kNone) stack.push_back(rim);
+    });
+  }
+  return lawson(stack);
+}
+
+std::size_t HalfEdgeMesh::lawson(std::vector<std::uint32_t>& stack) {
   std::size_t flips = 0;
   while (!stack.empty()) {
     std::uint32_t e = stack.back();

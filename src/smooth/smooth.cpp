@@ -208,66 +208,103 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   SmoothStats stats;
   Star star;
   std::size_t passes_done = 0;
+  std::vector<std::uint32_t> moved;  // vertices moved in the current pass
+  auto flip_around_moved = [&] {
+    if (options.delaunay_flips && !moved.empty()) stats.flips += mesh.make_delaunay_around(moved);
+  };
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
+    moved.clear();
     for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
       if (options.monitor) options.monitor->poll("smoothing (sweeps and passes done)", passes_done);
       if (!interior(mesh, v) || !star.gather(mesh, v)) continue;
       Vec2 old = mesh.point(v);
       Vec2 target = smoothing_target(star, old, options.target, options.size);
       double before = star.worst(old);
-      bool moved = false;
+      bool done = false;
       for (double step : {1.0, 0.5, 0.25}) {
         Vec2 p = old + step * (target - old);
         double after = star.worst(p);
         if (after >= before && after > 0.0) {
           mesh.move(v, p);
+          moved.push_back(v);
           ++(step == 1.0 ? stats.moves : stats.reduced);
-          moved = true;
+          done = true;
           break;
         }
       }
-      if (!moved) ++stats.skipped;
+      if (!done) ++stats.skipped;
     }
-    if (options.delaunay_flips) stats.flips += mesh.make_delaunay();
+    flip_around_moved();
     ++stats.sweeps;
     ++passes_done;
   }
   if (options.sweeps <= 0) return stats;
-  for (int pass = 0; pass < options.ascent_passes; ++pass) {
-    std::size_t moved = 0;
+
+  // The later passes revisit only the vertices next to a vertex that moved in the pass before
+  // (the others' stars did not change); the first looks at all of them.
+  std::vector<std::uint32_t> active, next_active;
+  std::vector<std::uint8_t> queued(mesh.vertex_count(), 0);
+  auto all_interior = [&] {
+    active.clear();
     for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+      if (interior(mesh, v)) active.push_back(v);
+    }
+  };
+  auto queue_neighbourhood_of_moved = [&] {
+    next_active.clear();
+    for (std::uint32_t v : moved) {
+      auto queue = [&](std::uint32_t u) {
+        if (!queued[u] && interior(mesh, u)) {
+          queued[u] = 1;
+          next_active.push_back(u);
+        }
+      };
+      queue(v);
+      mesh.for_outgoing(v, [&](std::uint32_t e) { queue(mesh.target(e)); });
+    }
+    for (std::uint32_t u : next_active) queued[u] = 0;
+    std::sort(next_active.begin(), next_active.end());
+    active.swap(next_active);
+  };
+
+  all_interior();
+  for (int pass = 0; pass < options.ascent_passes && !active.empty(); ++pass) {
+    moved.clear();
+    for (std::uint32_t v : active) {
       if (options.monitor) options.monitor->poll("smoothing (sweeps and passes done)", passes_done);
-      if (!interior(mesh, v) || !star.gather(mesh, v)) continue;
+      if (!star.gather(mesh, v)) continue;
       Vec2 p = mesh.point(v);
       double floor = std::min(star.worst(p), options.optimisation_threshold);
       Vec2 q = ascend(star, p, 4, floor);
       if (!(q == p)) {
         mesh.move(v, q);
-        ++moved;
+        moved.push_back(v);
       }
     }
-    stats.ascended += moved;
+    stats.ascended += moved.size();
     ++passes_done;
-    if (options.delaunay_flips) stats.flips += mesh.make_delaunay();
-    if (moved == 0) break;
+    flip_around_moved();
+    queue_neighbourhood_of_moved();
   }
-  for (int pass = 0; pass < options.optimisation_passes; ++pass) {
-    std::size_t moved = 0;
-    for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+
+  all_interior();
+  for (int pass = 0; pass < options.optimisation_passes && !active.empty(); ++pass) {
+    moved.clear();
+    for (std::uint32_t v : active) {
       if (options.monitor) options.monitor->poll("smoothing (sweeps and passes done)", passes_done);
-      if (!interior(mesh, v) || !star.gather(mesh, v)) continue;
+      if (!star.gather(mesh, v)) continue;
       Vec2 p = mesh.point(v);
       if (star.worst(p) >= options.optimisation_threshold) continue;
       Vec2 q = lift_worst(star, p);
       if (!(q == p)) {
         mesh.move(v, q);
-        ++moved;
+        moved.push_back(v);
       }
     }
-    stats.optimised += moved;
+    stats.optimised += moved.size();
     ++passes_done;
-    if (options.delaunay_flips) stats.flips += mesh.make_delaunay();
-    if (moved == 0) break;
+    flip_around_moved();
+    queue_neighbourhood_of_moved();
   }
   return stats;
 }
