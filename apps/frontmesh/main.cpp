@@ -148,6 +148,12 @@ int main(int argc, char** argv) {
   app.add_option("--size-factor", cli.options.size_factor, "multiply the mesh size everywhere")
       ->check(CLI::PositiveNumber);
   app.add_option("--size", cli.options.size_expression, "replace the size field by an expression of x and y");
+  app.add_option("--size-from", cli.options.size_from,
+                 "background size from a mesh file (MSH with node data 'size'), combined by min");
+  app.add_option("--gradation", cli.options.gradation,
+                 "limit the size's growth: |grad h| <= G (0 = off; default chosen by measurement)");
+  app.add_option("--threads", cli.options.threads, "mesh independent surfaces in parallel (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--max-elements", cli.options.max_elements,
                  "refuse to start a mesh predicted to exceed this many triangles")
       ->check(CLI::PositiveNumber);

@@ -36,6 +36,9 @@ struct Options {
   double size_factor = 1.0;            // --size-factor: multiplies rho everywhere
   std::optional<std::string> size_expression;  // --size "EXPR": replaces the size specification
   std::shared_ptr<const Field> size_field;     // API (Python callables): replaces it too
+  std::optional<std::string> size_from;        // --size-from FILE.msh: background mesh size, min'ed in
+  double gradation = -1.0;             // --gradation G: |grad h| <= G (0 = off, -1 = the default)
+  int threads = 0;                     // --threads N: surfaces meshed in parallel (0 = all cores)
   double max_elements = 200e6;         // --max-elements: refuse meshes predicted to be larger
   double time_limit = 0.0;             // --time-limit in seconds (0 = none): TimeLimitExceeded
   std::function<void(const Progress&)> progress;  // called from the stages' loops, at most every 0.2 s

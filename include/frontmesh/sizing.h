@@ -66,6 +66,9 @@ struct SizeOverrides {
   // Either replaces the model's whole size specification (background field and point sizes):
   std::optional<std::string> expression;  // --size "EXPR"
   std::shared_ptr<const Field> field;     // API callables
+  // Combined with the model's specification by min (as Gmsh's Min field would):
+  std::optional<std::string> size_from;   // --size-from FILE.msh (background mesh, view "size")
+  double gradation = -1.0;                // --gradation G (0 = off, -1 = the default)
 };
 
 class SizeField {

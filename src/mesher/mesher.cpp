@@ -127,6 +127,8 @@ MeshResult mesh(const Model& model, const Options& options) {
   overrides.factor = options.size_factor;
   overrides.expression = options.size_expression;
   overrides.field = options.size_field;
+  overrides.size_from = options.size_from;
+  overrides.gradation = options.gradation;
   SizeField size = SizeField::from_model(model, overrides);
   result.stats.seconds_validate = seconds_since(start);
 
