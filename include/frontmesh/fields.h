@@ -139,7 +139,8 @@ std::unique_ptr<Field> make_view_field(const MeshView& view, std::string descrip
 struct GradationOptions {
   double cell_fraction = 0.5;          // quadtree leaves are at most this fraction of rho
   double violation_fraction = 0.125;   // ... and of this fraction where the samples break the bound
-  std::size_t max_nodes = 2'000'000;   // refinement stops (level by level) before this many samples
+  std::size_t max_nodes = 2'000'000;   // refinement stops (level by level) at a third of this many
+                                       // samples, leaving room for balancing and the leaves' centres
   int max_depth = 22;                  // quadtree levels below the root square
 };
 
