@@ -50,7 +50,46 @@ test-python: deps-test build
 	PYTHONPATH=$(CURDIR)/$(RELEASE)/python FRONTMESH_CLI=$(CURDIR)/$(RELEASE)/frontmesh \
 	  /usr/bin/python3 -m pytest tests/python -q
 
-test: test-asan test-python
+test: test-asan test-property fuzz-smoke test-python
+
+# Robustness (docs/robustness.md). The property test on random domains from a Release build
+# (PROPERTY_COUNT models, seeds 1..); `make soak` runs SOAK_COUNT more from SOAK_FIRST_SEED.
+# libFuzzer targets (fuzz/) built with clang under ASan + UBSan: `make fuzz` runs each for
+# FUZZ_SECONDS; `make fuzz-smoke` replays fuzz/corpus and runs each for FUZZ_SMOKE_SECONDS.
+PROPERTY := build/property
+FUZZ := build/fuzz
+PROPERTY_COUNT ?= 10000
+SOAK_COUNT ?= 200000
+SOAK_FIRST_SEED ?= 1000001
+FUZZ_SECONDS ?= 300
+FUZZ_SMOKE_SECONDS ?= 60
+FUZZ_TARGETS := geo_reader mesh_model
+FUZZ_FLAGS := -timeout=30 -rss_limit_mb=2560 -print_final_stats=1
+.PHONY: test-property soak fuzz-build fuzz fuzz-smoke
+
+$(PROPERTY)/build.ninja:
+	cmake -S . -B $(PROPERTY) -G Ninja -DCMAKE_BUILD_TYPE=Release -DFRONTMESH_WERROR=ON >/dev/null
+
+test-property soak: deps-test $(PROPERTY)/build.ninja
+	cmake --build $(PROPERTY) --target test_property -j $(JOBS)
+	FRONTMESH_PROPERTY_COUNT=$(if $(filter soak,$@),$(SOAK_COUNT),$(PROPERTY_COUNT)) \
+	  FRONTMESH_PROPERTY_FIRST_SEED=$(if $(filter soak,$@),$(SOAK_FIRST_SEED),1) \
+	  ctest --test-dir $(PROPERTY) -R '^(Shards/)?RandomDomains' -j $(JOBS) --output-on-failure --timeout 3600
+
+$(FUZZ)/build.ninja:
+	cmake -S fuzz -B $(FUZZ) -G Ninja -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+
+fuzz-build: deps-test $(FUZZ)/build.ninja
+	cmake --build $(FUZZ) -j $(JOBS)
+
+# New inputs go to $(FUZZ)/corpus/<target> (the first folder), never into fuzz/corpus.
+fuzz fuzz-smoke: fuzz-build
+	set -e; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ)/corpus/$$t $(FUZZ)/artifacts; \
+	  $(FUZZ)/fuzz_$$t $(FUZZ_FLAGS) fuzz/corpus/$$t/*; \
+	  $(FUZZ)/fuzz_$$t $(FUZZ_FLAGS) -artifact_prefix=$(FUZZ)/artifacts/$$t- \
+	    -max_total_time=$(if $(filter fuzz,$@),$(FUZZ_SECONDS),$(FUZZ_SMOKE_SECONDS)) $(FUZZ)/corpus/$$t fuzz/corpus/$$t; \
+	done
 
 # Adaptive remeshing example (examples/adapt/README.md): potential flow around the NACA0012 in
 # dolfinx (python3-dolfinx), three cycles; table in examples/adapt/results.md, meshes, size files

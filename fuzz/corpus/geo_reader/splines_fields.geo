@@ -1,0 +1,13 @@
+SetFactory("Built-in");
+Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1.3, 0.5, 0}; Point(4) = {1, 1, 0};
+Point(5) = {0, 1, 0}; Point(6) = {-0.2, 0.5, 0};
+Line(1) = {1, 2}; BSpline(2) = {2, 3, 3, 4}; Line(3) = {4, 5}; Spline(4) = {5, 6, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+Field[1] = MathEval; Field[1].F = "0.05 + 0.1 * step(x - 0.5) + 0.01 * sin(10 * y)";
+Field[2] = Distance; Field[2].CurvesList = {2};
+Field[3] = Threshold; Field[3].InField = 2; Field[3].SizeMin = 0.02; Field[3].SizeMax = 0.2;
+Field[3].DistMin = 0.1; Field[3].DistMax = 0.5;
+Field[4] = Min; Field[4].FieldsList = {1, 3};
+Background Field = 4;
+Mesh.MeshSizeExtendFromBoundary = 0; Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeFromCurvature = 0;
