@@ -157,6 +157,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-elements", cli.options.max_elements,
                  "refuse to start a mesh predicted to exceed this many triangles")
       ->check(CLI::PositiveNumber);
+  app.add_option("--max-memory", cli.options.max_memory_gib,
+                 "refuse a mesh predicted to need more GiB than this (default: the memory available)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--time-limit", cli.options.time_limit, "stop with exit code 1 after this many seconds")
       ->check(CLI::PositiveNumber);
   app.add_flag("--boundary-only", cli.options.boundary_only, "stop after the boundary discretization (1D mesh)");

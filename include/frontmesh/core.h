@@ -164,6 +164,14 @@ class RunMonitor {
     if (active_ && --countdown_ <= 0) check(stage, done);
   }
   void check(const char* stage, std::size_t done = 0) const;  // looks at the clock now
+  // The same clock and time limit, without progress reports (for worker threads: a monitor is
+  // not shared between threads, each has its own copy).
+  RunMonitor without_progress() const {
+    RunMonitor copy = *this;
+    copy.progress_ = nullptr;
+    copy.active_ = limit_ > 0.0;
+    return copy;
+  }
 
  private:
   bool active_ = false;

@@ -40,9 +40,16 @@ struct Options {
   double gradation = -1.0;             // --gradation G: |grad h| <= G (0 = off, -1 = the default)
   int threads = 0;                     // --threads N: surfaces meshed in parallel (0 = all cores)
   double max_elements = 200e6;         // --max-elements: refuse meshes predicted to be larger
+  // Refuse, before meshing, a mesh whose predicted peak memory (predicted triangles times
+  // kBytesPerTriangle) exceeds this many GiB; 0 = the memory available on the machine now
+  // (MemAvailable, or the cgroup's limit when lower).
+  double max_memory_gib = 0.0;         // --max-memory
   double time_limit = 0.0;             // --time-limit in seconds (0 = none): TimeLimitExceeded
   std::function<void(const Progress&)> progress;  // called from the stages' loops, at most every 0.2 s
 };
+
+// Peak memory per triangle of a whole run (measured: docs/benchmarks.md), for the refusal above.
+inline constexpr double kBytesPerTriangle = 150.0;
 
 // Times in seconds per stage, and counts, for the report.
 struct MeshStats {

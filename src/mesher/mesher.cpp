@@ -2,8 +2,12 @@
 #include "frontmesh/mesher.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include <fmt/format.h>
 
@@ -112,6 +116,123 @@ double predicted_triangles(const Model& model, const BoundaryMesh& boundary, con
   return total;
 }
 
+// What one surface's stages (2)-(4) produce, in the surface's local numbering: the boundary
+// nodes first (global[v] their global number), then the interior points.
+struct SurfaceResult {
+  std::vector<std::uint32_t> global;
+  std::size_t boundary_count = 0;
+  std::vector<Vec2> points;
+  std::vector<Triangle> triangles;
+  std::size_t interior_points = 0;
+  double seconds_front = 0, seconds_triangulate = 0, seconds_smooth = 0;
+};
+
+struct SurfaceJob {
+  const Model& model;
+  const BoundaryMesh& boundary;
+  const Options& options;
+  int sweeps;
+  FrontOptions front_options;
+};
+
+SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, const SizeField& size,
+                           const RunMonitor& monitor) {
+  LocalSurface local = local_surface(job.model, job.boundary, surface.id);
+  SurfaceResult r;
+  r.global = std::move(local.global);
+  r.boundary_count = r.global.size();
+  std::vector<Vec2>& points = local.points;
+
+  auto stage = std::chrono::steady_clock::now();
+  FrontOptions front_options = job.front_options;
+  front_options.monitor = &monitor;
+  InteriorPoints interior = place_interior_points(points, local.loops, size, front_options);
+  r.seconds_front = seconds_since(stage);
+  r.interior_points = interior.points.size();
+  // Interior points in Hilbert order: neighbours in the mesh are near each other in memory,
+  // which the later stages (and solvers reading the mesh) run faster on.
+  std::vector<std::uint32_t> order = detail::insertion_order(interior.points, 0, false);
+  points.reserve(points.size() + order.size());
+  for (std::uint32_t i : order) points.push_back(interior.points[i]);
+  r.global.resize(points.size(), kNone);
+  interior = {};
+
+  stage = std::chrono::steady_clock::now();
+  monitor.check("the triangulation", points.size());
+  r.triangles = job.options.triangulator == Triangulator::frontal
+                    ? triangulate_frontal(points, local.loops, nullptr, &monitor)
+                    : triangulate_incremental(points, local.loops);
+  // Triangles by their smallest node, then the next: the same locality for the half-edges.
+  for (Triangle& t : r.triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  std::sort(r.triangles.begin(), r.triangles.end());
+  r.seconds_triangulate = seconds_since(stage);
+
+  stage = std::chrono::steady_clock::now();
+  if (job.sweeps > 0) {
+    HalfEdgeMesh working(points, r.triangles);
+    SmoothOptions smooth_options;
+    smooth_options.sweeps = job.sweeps;
+    smooth_options.monitor = &monitor;
+    smooth_options.size = &size;
+    smooth(working, smooth_options);
+    r.triangles = working.triangles();
+    for (std::size_t v = 0; v < points.size(); ++v) points[v] = working.point(static_cast<std::uint32_t>(v));
+  }
+  r.seconds_smooth = seconds_since(stage);
+  r.points = std::move(points);
+  return r;
+}
+
+// Bytes the process may still use: MemAvailable from /proc/meminfo, lowered to the cgroup's
+// memory.max less its current use when that is smaller. 0 when unknown (no refusal then).
+double available_memory_bytes() {
+  double available = 0.0;
+  if (std::FILE* f = std::fopen("/proc/meminfo", "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, f)) {
+      unsigned long long kib = 0;
+      if (std::sscanf(line, "MemAvailable: %llu kB", &kib) == 1) available = 1024.0 * static_cast<double>(kib);
+    }
+    std::fclose(f);
+  }
+  auto read_number = [](const char* path) -> double {
+    double value = 0.0;
+    if (std::FILE* f = std::fopen(path, "r")) {
+      unsigned long long n = 0;
+      if (std::fscanf(f, "%llu", &n) == 1) value = static_cast<double>(n);  // "max" reads as nothing
+      std::fclose(f);
+    }
+    return value;
+  };
+  double cgroup_max = read_number("/sys/fs/cgroup/memory.max");
+  if (cgroup_max > 0.0) {
+    double room = cgroup_max - read_number("/sys/fs/cgroup/memory.current");
+    if (room > 0.0 && (available == 0.0 || room < available)) available = room;
+  }
+  return available;
+}
+
+void refuse_if_too_large(const Options& options, double predicted_triangles) {
+  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+  double needed = predicted_triangles * kBytesPerTriangle;
+  bool from_machine = !(options.max_memory_gib > 0.0);
+  double limit = from_machine ? available_memory_bytes() : options.max_memory_gib * kGiB;
+  if (limit > 0.0 && needed > limit) {
+    throw LimitExceeded(fmt::format(
+        "the mesh would need about {:.3g} GiB of memory ({:.3g} predicted triangles at about {:.0f} bytes each), "
+        "more than the {:.3g} GiB {}; use a larger size (e.g. --size-factor){}",
+        needed / kGiB, predicted_triangles, kBytesPerTriangle, limit / kGiB,
+        from_machine ? "available on this machine" : "allowed by --max-memory",
+        from_machine ? "" : " or raise --max-memory"));
+  }
+}
+
+std::size_t thread_count(int requested, std::size_t surfaces) {
+  std::size_t n = requested > 0 ? static_cast<std::size_t>(requested)
+                                : std::max<std::size_t>(std::thread::hardware_concurrency(), 1);
+  return std::min(n, surfaces);
+}
+
 }  // namespace
 
 const char* triangulator_name(Triangulator t) {
@@ -160,53 +281,59 @@ MeshResult mesh(const Model& model, const Options& options) {
         "more than --max-elements {:.3g}; use a larger size (e.g. --size-factor) or raise --max-elements",
         result.stats.predicted_triangles, options.max_elements));
   }
-  for (const PlaneSurface& surface : model.surfaces()) {
-    LocalSurface local = local_surface(model, boundary, surface.id);
-    std::vector<std::uint32_t>& global = local.global;
-    std::vector<Vec2>& points = local.points;
-    std::vector<std::vector<std::uint32_t>>& loops = local.loops;
-
-    stage = std::chrono::steady_clock::now();
-    InteriorPoints interior = place_interior_points(points, loops, size, front_options);
-    result.stats.seconds_front += seconds_since(stage);
-    result.stats.interior_points += interior.points.size();
-    // Interior points in Hilbert order: neighbours in the mesh are near each other in memory,
-    // which the later stages (and solvers reading the mesh) run faster on.
-    std::vector<std::uint32_t> order = detail::insertion_order(interior.points, 0, false);
-    for (std::uint32_t i : order) {
-      Vec2 p = interior.points[i];
-      global.push_back(static_cast<std::uint32_t>(out.points.size()));
-      out.points.push_back(p);
-      out.node_entity.push_back({2, surface.id, 0.0});
-      points.push_back(p);
+  refuse_if_too_large(options, result.stats.predicted_triangles);
+  // Stages (2)-(4) per surface: independent, so on --threads workers, each with its own copy of
+  // the size field (fields keep evaluation state) and of the monitor (only the first reports
+  // progress). The results are merged in surface order: the mesh does not depend on the threads.
+  const std::vector<PlaneSurface>& surfaces = model.surfaces();
+  std::vector<SurfaceResult> parts(surfaces.size());
+  std::vector<std::exception_ptr> errors(surfaces.size());
+  SurfaceJob job{model, boundary, options, sweeps, front_options};
+  std::size_t workers = thread_count(options.threads, surfaces.size());
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < surfaces.size(); ++i) parts[i] = mesh_surface(job, surfaces[i], size, monitor);
+  } else {
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    auto work = [&](std::size_t worker) {
+      SizeField mine = size;
+      RunMonitor mine_monitor = worker == 0 ? monitor : monitor.without_progress();
+      for (std::size_t i = next++; i < surfaces.size() && !failed; i = next++) {
+        try {
+          parts[i] = mesh_surface(job, surfaces[i], mine, mine_monitor);
+        } catch (...) {
+          errors[i] = std::current_exception();
+          failed = true;
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    // The error of the first surface that failed, in surface order (others may not have run).
+    for (std::exception_ptr& e : errors) {
+      if (e) std::rethrow_exception(e);
     }
-
-    stage = std::chrono::steady_clock::now();
-    monitor.check("the triangulation", points.size());
-    std::vector<Triangle> triangles = options.triangulator == Triangulator::frontal
-                                          ? triangulate_frontal(points, loops, nullptr, &monitor)
-                                          : triangulate_incremental(points, loops);
-    // Triangles by their smallest node, then the next: the same locality for the half-edges.
-    for (Triangle& t : triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    std::sort(triangles.begin(), triangles.end());
-    result.stats.seconds_triangulate += seconds_since(stage);
-
-    stage = std::chrono::steady_clock::now();
-    if (sweeps > 0) {
-      HalfEdgeMesh working(points, triangles);
-      SmoothOptions smooth_options;
-      smooth_options.sweeps = sweeps;
-      smooth_options.monitor = &monitor;
-      smooth_options.size = &size;
-      smooth(working, smooth_options);
-      triangles = working.triangles();
-      for (std::size_t v = 0; v < points.size(); ++v) out.points[global[v]] = working.point(static_cast<std::uint32_t>(v));
+  }
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    SurfaceResult& part = parts[i];
+    std::vector<std::uint32_t>& global = part.global;
+    for (std::size_t v = part.boundary_count; v < part.points.size(); ++v) {
+      global[v] = static_cast<std::uint32_t>(out.points.size());
+      out.points.push_back(part.points[v]);
+      out.node_entity.push_back({2, surfaces[i].id, 0.0});
     }
-    result.stats.seconds_smooth += seconds_since(stage);
-    for (const Triangle& t : triangles) {
+    // Smoothing may not move boundary nodes, so the shared nodes agree between surfaces.
+    out.triangles.reserve(out.triangles.size() + part.triangles.size());
+    for (const Triangle& t : part.triangles) {
       out.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});
-      out.triangle_surface.push_back(surface.id);
+      out.triangle_surface.push_back(surfaces[i].id);
     }
+    result.stats.seconds_front += part.seconds_front;
+    result.stats.seconds_triangulate += part.seconds_triangulate;
+    result.stats.seconds_smooth += part.seconds_smooth;
+    result.stats.interior_points += part.interior_points;
   }
   out.compute_neighbours();
   result.size = size;

@@ -168,3 +168,41 @@ TEST(CliProgress, OnlyOnATerminalAndOnlyForLongRuns) {
 
 }  // namespace
 }  // namespace frontmesh
+
+namespace frontmesh {
+namespace {
+
+// A mesh predicted to need more memory than allowed is refused before any work: exit 2, the
+// figures in the message, no output.
+TEST(CliLimits, MemoryRefusedBeforeTheStart) {
+  std::string dir = testing::temp_dir("cli-memory");
+  auto r = run_cli({testing::shared_case("naca0012_f5.geo"), "--max-memory", "0.0001", "-o", dir + "/m.msh"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("GiB of memory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--max-memory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/m.msh"));
+  // 0.0001 GiB is about 700 triangles at 150 bytes: the f5 case (about 1000) needs more, and a
+  // coarser one fits.
+  EXPECT_EQ(run_cli({testing::shared_case("naca0012_f5.geo"), "--max-memory", "0.0001", "--size-factor", "2", "-q",
+                     "-o", dir + "/coarse.msh"})
+                .exit_code,
+            0);
+  // The machine's own memory: 1e9 triangles (about 150 GB) cannot fit on the test machines.
+  auto huge = run_cli({testing::shared_case("naca0012_f5.geo"), "--size-factor", "0.001", "--max-elements", "1e12",
+                       "-o", dir + "/huge.msh"});
+  EXPECT_EQ(huge.exit_code, 2) << huge.err;
+  EXPECT_NE(huge.err.find("available on this machine"), std::string::npos) << huge.err;
+}
+
+// --threads: the same bytes with any number of workers.
+TEST(Cli, ThreadsGiveTheSameBytes) {
+  std::string dir = testing::temp_dir("cli-threads");
+  std::string input = testing::source_path("examples/three_surfaces.geo");
+  ASSERT_EQ(run_cli({input, "--threads", "1", "-q", "--binary", "-o", dir + "/one.msh"}).exit_code, 0);
+  ASSERT_EQ(run_cli({input, "--threads", "2", "-q", "--binary", "-o", dir + "/two.msh"}).exit_code, 0);
+  EXPECT_EQ(read_text(dir + "/one.msh"), read_text(dir + "/two.msh"));
+  EXPECT_EQ(run_cli({input, "--threads", "-1"}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace frontmesh

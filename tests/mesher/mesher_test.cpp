@@ -214,3 +214,37 @@ TEST(Mesher, BoundaryOnlyStopsAfterStageOne) {
 
 }  // namespace
 }  // namespace frontmesh
+
+namespace frontmesh {
+namespace {
+
+// Surfaces are meshed on --threads workers; the mesh must not depend on how many.
+TEST(MesherThreads, SameBytesWhateverTheThreadCount) {
+  Model model = read_geo_file(testing::source_path("examples/three_surfaces.geo")).model;
+  Options one;
+  one.threads = 1;
+  MeshResult reference = mesh(model, one);
+  EXPECT_EQ(check_mesh(reference.mesh, model), "");
+  std::set<int> surfaces(reference.mesh.triangle_surface.begin(), reference.mesh.triangle_surface.end());
+  EXPECT_EQ(surfaces, (std::set<int>{1, 2, 3}));
+  std::string expected = msh_text(reference.mesh);
+  for (int threads : {2, 3, 8, 0}) {
+    Options options;
+    options.threads = threads;
+    EXPECT_EQ(msh_text(mesh(model, options).mesh), expected) << threads << " threads";
+  }
+}
+
+// An error in a worker reaches the caller as the same exception type, not a crash.
+TEST(MesherThreads, AWorkersErrorIsRethrown) {
+  Model model = read_geo_file(testing::source_path("examples/three_surfaces.geo")).model;
+  Options options;
+  options.threads = 3;
+  options.size_factor = 0.02;  // about 12 million triangles: the time limit stops it first
+  options.max_elements = 1e9;
+  options.time_limit = 0.3;
+  EXPECT_THROW(mesh(model, options), TimeLimitExceeded);
+}
+
+}  // namespace
+}  // namespace frontmesh
