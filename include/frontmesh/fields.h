@@ -19,7 +19,8 @@
 //
 // Gradation (graded_field): the size h is made to satisfy |grad h| <= G by taking, at every
 // point, the smallest cone h0(y) + G |x - y| over samples y of the input on a quadtree adapted to
-// it, never more than the input itself. Curvature sizes (curvature_size): 2 pi R(u) / N.
+// it, never more than the input itself (extra point sources, such as curvature sizes on the
+// curves, add their cones). Curvature sizes (curvature_size): 2 pi R(u) / N.
 //
 // Invariants: fields are immutable once built (except MathEval's evaluation scratch, which makes
 // a field object unsafe to share between threads: clone() it per thread).
@@ -158,6 +159,19 @@ struct GradationStats {
 // cloned: the result owns everything it needs.
 std::unique_ptr<Field> graded_field(const Field& rho, const BBox& domain, double gradation,
                                     const GradationOptions& options = {}, GradationStats* stats = nullptr);
+
+// A size known at a point only (a curvature size on a curve): a source of cones for the
+// gradation, like a sample of rho.
+struct SizeSample {
+  Vec2 at;
+  double size = 0.0;  // positive and finite, else ignored
+};
+// The same with extra sources: h = min(rho, min over all samples and sources y of h(y) + G |x - y|)
+// (up to the sampling). A source takes part in the correction through the quadtree leaf that
+// holds it; sources outside the domain box are ignored.
+std::unique_ptr<Field> graded_field(const Field& rho, const std::vector<SizeSample>& sources, const BBox& domain,
+                                    double gradation, const GradationOptions& options = {},
+                                    GradationStats* stats = nullptr);
 
 // ---------------------------------------------------------------------------------------------
 // Curvature sizes (Mesh.MeshSizeFromCurvature = N)

@@ -5,7 +5,12 @@
 //      characteristic lengths interpolated along curves (Mesh.MeshSizeFromPoints) and extended
 //      inside (Mesh.MeshSizeExtendFromBoundary); their minimum is taken;
 //   2. clamped to [Mesh.MeshSizeMin, Mesh.MeshSizeMax];
-//   3. multiplied by Mesh.MeshSizeFactor (and the command line's --size-factor).
+//   3. multiplied by Mesh.MeshSizeFactor (and the command line's --size-factor);
+//   4. graded (--gradation G, on by default): lowered where it grows faster than G per unit
+//      length, so that |grad rho| <= G (graded_field in fields.h, an H-correction).
+// A background mesh (--size-from FILE.msh) and the curvature sizes of arcs and splines
+// (Mesh.MeshSizeFromCurvature = N, on the curves; inside through the gradation's cones) are
+// sources combined by min in step 1. docs/sizing.md describes all of it.
 // Where no source applies, the size is the model's bounding-box diagonal (Gmsh's fallback).
 // Every value handed out is checked: a size that is <= 0, NaN or infinite is an InvalidSizeField
 // error that names the point and the field.
@@ -68,8 +73,12 @@ struct SizeOverrides {
   std::shared_ptr<const Field> field;     // API callables
   // Combined with the model's specification by min (as Gmsh's Min field would):
   std::optional<std::string> size_from;   // --size-from FILE.msh (background mesh, view "size")
-  double gradation = -1.0;                // --gradation G (0 = off, -1 = the default)
+  double gradation = -1.0;                // --gradation G (0 = off, -1 = kDefaultGradation)
 };
+
+// The gradation used when SizeOverrides::gradation is -1 (chosen by measurement on the shared
+// NACA0012 cases: docs/sizing.md).
+extern const double kDefaultGradation;
 
 class SizeField {
  public:
@@ -84,13 +93,14 @@ class SizeField {
   // A constant size h everywhere (tests, simple uses).
   static SizeField constant(double h);
 
-  // rho at p (background field, extension of point sizes; clamped; scaled). Checked.
+  // rho at p (background field, extension of point sizes; clamped; scaled; graded). Checked.
   double operator()(Vec2 p) const;
   // The same without the check: NaN where rho is not a positive finite number (for trial points
   // that may lie outside the domain, where the size need not be defined).
   double at_or_nan(Vec2 p) const noexcept;
   // rho at parameter u of a curve of the model: as operator() at curve.eval(u), plus the points'
-  // lc interpolated linearly in u between the curve's end points (Mesh.MeshSizeFromPoints).
+  // lc interpolated linearly in u between the curve's end points (Mesh.MeshSizeFromPoints) and
+  // the curvature size 2 pi R(u) / N (Mesh.MeshSizeFromCurvature = N), by min.
   double on_curve(const Curve& curve, double u) const;
   double on_curve(const Curve& curve, double u, Vec2 at) const;  // at == curve.eval(u)
 
@@ -99,7 +109,8 @@ class SizeField {
   // background field, as in Gmsh).
   bool needs_boundary_extension() const { return extend_from_boundary_ && has_point_sizes_; }
   // The field that extends the boundary sizes inside (built by the mesher from the boundary mesh).
-  // Its values are raw point sizes: they are clamped and scaled like every other source.
+  // Its values are raw point sizes: they are clamped and scaled like every other source. With a
+  // gradation, the graded field is built again over the sources including the extension.
   void set_boundary_extension(std::shared_ptr<const Field> extension);
   // The raw point size (lc) at parameter u of a curve, interpolated between its end points;
   // 0 when the points give none.
@@ -111,6 +122,8 @@ class SizeField {
   double max_size() const { return max_; }
   double factor() const { return factor_; }
   bool has_background() const { return background_ != nullptr; }
+  double gradation() const { return gradation_; }  // 0 = not graded
+  int from_curvature() const { return from_curvature_; }
   std::string describe() const;
 
  private:
@@ -118,6 +131,8 @@ class SizeField {
   // (0 = none).
   double combine(Vec2 p, double point_lc) const;
   double finish(Vec2 p, double raw) const;
+  // Builds graded_ from a copy of this field without it (and the curvature samples as sources).
+  void grade();
 
   std::unique_ptr<Field> background_;
   std::shared_ptr<const Field> extension_;
@@ -130,6 +145,11 @@ class SizeField {
   double factor_ = 1.0;
   double fallback_ = 1.0;  // model bounding-box diagonal
   SourceLocation where_;   // of the background field statement
+  int from_curvature_ = 0;   // Mesh.MeshSizeFromCurvature (0 = off)
+  double gradation_ = 0.0;   // 0 = off
+  BBox domain_;              // the model's bounding box (the gradation's quadtree)
+  std::vector<std::pair<Vec2, double>> curvature_samples_;  // (point, raw curvature size) on curves
+  std::unique_ptr<Field> graded_;  // the final size when gradation_ > 0 (finished values)
 };
 
 }  // namespace frontmesh

@@ -116,13 +116,21 @@ class GradedField final : public Field {
 
 class Builder {
  public:
-  Builder(const Field& rho, double gradation, const GradationOptions& options, GradedData& data)
-      : rho_(rho), g_(gradation), options_(options), d_(data) {}
+  Builder(const Field& rho, const std::vector<SizeSample>& sources, double gradation, const GradationOptions& options,
+          GradedData& data)
+      : rho_(rho), sources_(sources), g_(gradation), options_(options), d_(data) {}
 
   void run(GradationStats& stats) {
+    // All sources start in the root; refinement hands them down to the children.
+    cell_sources_.resize(1);
+    for (std::uint32_t i = 0; i < sources_.size(); ++i) {
+      const SizeSample& s = sources_[i];
+      if (s.size > 0.0 && std::isfinite(s.size) && is_finite(s.at)) cell_sources_[0].push_back(i);
+    }
     refine(stats);
     balance();
     collect_nodes();
+    add_sources();
     correct(stats);
     stats.leaves = d_.leaf_start.size() - 1;
     stats.nodes = d_.positions.size();
@@ -145,7 +153,8 @@ class Builder {
   void split(std::uint32_t c) {
     Cell parent = d_.cells[c];
     std::uint32_t half = d_.size_of(parent) / 2;
-    d_.cells[c].child = static_cast<std::int32_t>(d_.cells.size());
+    auto first = static_cast<std::uint32_t>(d_.cells.size());
+    d_.cells[c].child = static_cast<std::int32_t>(first);
     for (std::uint32_t k = 0; k < 4; ++k) {
       Cell child;
       child.ix = parent.ix + (k & 1u ? half : 0u);
@@ -153,10 +162,34 @@ class Builder {
       child.level = parent.level + 1;
       d_.cells.push_back(child);
     }
+    if (c < cell_sources_.size() && !cell_sources_[c].empty()) {
+      cell_sources_.resize(d_.cells.size());
+      double middle_x = d_.origin.x + d_.unit * (parent.ix + half);
+      double middle_y = d_.origin.y + d_.unit * (parent.iy + half);
+      for (std::uint32_t i : cell_sources_[c]) {
+        Vec2 p = sources_[i].at;
+        std::uint32_t k = (p.x >= middle_x ? 1u : 0u) + (p.y >= middle_y ? 2u : 0u);
+        cell_sources_[first + k].push_back(i);
+      }
+      cell_sources_[c].clear();
+      cell_sources_[c].shrink_to_fit();
+    }
   }
 
-  bool wants_split(const Cell& c) {
+  // The smallest source size inside cell c (+infinity when none).
+  double smallest_source(std::uint32_t c) const {
+    double h = INFINITY;
+    if (c < cell_sources_.size()) {
+      for (std::uint32_t i : cell_sources_[c]) h = std::min(h, sources_[i].size);
+    }
+    return h;
+  }
+
+  bool wants_split(std::uint32_t index) {
+    const Cell& c = d_.cells[index];
     std::uint32_t s = d_.size_of(c), h = s / 2;
+    // A source needs leaves of its own size around it, as a sample would.
+    if (d_.unit * s > options_.cell_fraction * smallest_source(index)) return true;
     const std::uint32_t xs[5] = {c.ix, c.ix + s, c.ix, c.ix + s, c.ix + h};
     const std::uint32_t ys[5] = {c.iy, c.iy, c.iy + s, c.iy + s, c.iy + h};
     double v[5];
@@ -188,7 +221,7 @@ class Builder {
     for (int level = 0; level < options_.max_depth && !current.empty(); ++level) {
       std::vector<std::uint32_t> next;
       for (std::uint32_t c : current) {
-        if (!wants_split(d_.cells[c])) continue;
+        if (!wants_split(c)) continue;
         // A third of the budget for the refinement: balancing and the leaves' centres add up to
         // about twice as many nodes again. A split samples at most 9 new points.
         if (3 * (cache_.size() + 9) > options_.max_nodes) {
@@ -270,10 +303,29 @@ class Builder {
     }
   }
 
+  // Each source becomes a node joined both ways to the nodes of the leaf that holds it (it is in
+  // no leaf's list: it reaches evaluation through its neighbours' sources).
+  void add_sources() {
+    for (const SizeSample& s : sources_) {
+      if (!(s.size > 0.0) || !std::isfinite(s.size) || !is_finite(s.at)) continue;
+      Vec2 local = s.at - d_.origin;
+      double side = d_.unit * d_.lattice_size;
+      if (local.x < 0.0 || local.y < 0.0 || local.x >= side || local.y >= side) continue;
+      auto v = static_cast<std::uint32_t>(d_.positions.size());
+      d_.positions.push_back(s.at);
+      d_.samples.push_back(s.size);
+      const Cell& cell = d_.cells[d_.locate(s.at)];
+      for (std::uint32_t k = d_.leaf_start[cell.leaf]; k < d_.leaf_start[cell.leaf + 1]; ++k) {
+        source_pairs_.emplace_back(v, d_.leaf_nodes[k]);
+        source_pairs_.emplace_back(d_.leaf_nodes[k], v);
+      }
+    }
+  }
+
   void correct(GradationStats& stats) {
     std::size_t n = d_.positions.size();
     // Neighbours: all pairs of nodes of each leaf (compressed rows, sorted, without repeats).
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs = std::move(source_pairs_);
     for (std::size_t l = 0; l + 1 < d_.leaf_start.size(); ++l) {
       for (std::uint32_t a = d_.leaf_start[l]; a < d_.leaf_start[l + 1]; ++a) {
         for (std::uint32_t b = d_.leaf_start[l]; b < d_.leaf_start[l + 1]; ++b) {
@@ -315,6 +367,9 @@ class Builder {
   }
 
   const Field& rho_;
+  const std::vector<SizeSample>& sources_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> source_pairs_;
+  std::vector<std::vector<std::uint32_t>> cell_sources_;  // per cell during refinement (indices into sources_)
   double g_;
   const GradationOptions& options_;
   GradedData& d_;
@@ -325,6 +380,11 @@ class Builder {
 
 std::unique_ptr<Field> graded_field(const Field& rho, const BBox& domain, double gradation,
                                     const GradationOptions& options, GradationStats* stats) {
+  return graded_field(rho, {}, domain, gradation, options, stats);
+}
+
+std::unique_ptr<Field> graded_field(const Field& rho, const std::vector<SizeSample>& sources, const BBox& domain,
+                                    double gradation, const GradationOptions& options, GradationStats* stats) {
   if (!(gradation > 0.0) || !std::isfinite(gradation)) {
     throw InvalidSizeField(fmt::format("the gradation must be positive and finite, got {}", gradation));
   }
@@ -348,7 +408,7 @@ std::unique_ptr<Field> graded_field(const Field& rho, const BBox& domain, double
   data->cells.push_back(Cell{});
 
   GradationStats local;
-  Builder(rho, gradation, options, *data).run(local);
+  Builder(rho, sources, gradation, options, *data).run(local);
   if (stats) *stats = local;
   std::string description = fmt::format("{} graded to |grad| <= {}", rho.describe(), gradation);
   return std::make_unique<GradedField>(std::move(data), rho.clone(), std::move(description));

@@ -24,6 +24,31 @@ class FunctionField final : public Field {
   std::string description_;
 };
 
+// The size without its gradation (a copy of the SizeField before grading): what graded_field
+// samples. NaN where that size is not defined (outside the model's fields, errors).
+class UngradedSize final : public Field {
+ public:
+  explicit UngradedSize(SizeField size) : size_(std::move(size)) {}
+  double value(Vec2 p) const override { return size_.at_or_nan(p); }
+  std::unique_ptr<Field> clone() const override { return std::make_unique<UngradedSize>(*this); }
+  std::string describe() const override { return size_.describe(); }
+
+ private:
+  SizeField size_;
+};
+
+// Curvature samples per polynomial piece of a spline (between two breaks) and per arc.
+constexpr int kCurvatureSamplesPerPiece = 16;
+
+// The gradation's quadtree leaves where rho is smooth, as a multiple of rho: coarse, since the
+// cones are exact and only regions where the samples break the bound need fine leaves (there the
+// leaves go down to GradationOptions::violation_fraction of rho). Costs about one sample per
+// eight triangles of the mesh instead of two per triangle.
+constexpr double kGradationCellFraction = 2.0;
+// And its budget: bounds the cost on huge meshes (the grading runs before --time-limit and
+// --max-elements can stop anything); beyond it the correction is coarser, never above rho.
+constexpr std::size_t kGradationMaxNodes = 400'000;
+
 class ConstantField final : public Field {
  public:
   explicit ConstantField(double h) : h_(h) {}
@@ -37,6 +62,9 @@ class ConstantField final : public Field {
 
 }  // namespace
 
+// Chosen by measurement (docs/sizing.md, bench/gradation_study.py).
+const double kDefaultGradation = 0.3;
+
 std::unique_ptr<Field> make_function_field(std::function<double(Vec2)> function, std::string description) {
   return std::make_unique<FunctionField>(std::move(function), std::move(description));
 }
@@ -48,7 +76,7 @@ std::unique_ptr<Field> make_field(const Model& model, int id, const SourceLocati
 
 SizeField::SizeField(const SizeField& other)
     : background_(other.background_ ? other.background_->clone() : nullptr),
-      extension_(other.extension_),
+      extension_(other.extension_ ? std::shared_ptr<const Field>(other.extension_->clone()) : nullptr),  // own state per copy (threads)
       point_lc_(other.point_lc_),
       has_point_sizes_(other.has_point_sizes_),
       from_points_(other.from_points_),
@@ -57,7 +85,12 @@ SizeField::SizeField(const SizeField& other)
       max_(other.max_),
       factor_(other.factor_),
       fallback_(other.fallback_),
-      where_(other.where_) {}
+      where_(other.where_),
+      from_curvature_(other.from_curvature_),
+      gradation_(other.gradation_),
+      domain_(other.domain_),
+      curvature_samples_(other.curvature_samples_),
+      graded_(other.graded_ ? other.graded_->clone() : nullptr) {}
 
 SizeField& SizeField::operator=(const SizeField& other) {
   if (this != &other) *this = SizeField(other);
@@ -89,6 +122,18 @@ SizeField SizeField::from_model(const Model& model, const SizeOverrides& overrid
     s.background_ = make_field(model, model.background_field, model.background_field_where);
     s.where_ = model.background_field_where;
   }
+  // A background mesh joins the model's own specification by min, as a Gmsh Min field would.
+  if (overrides.size_from) {
+    std::unique_ptr<Field> mesh = read_size_mesh(*overrides.size_from);
+    if (s.background_) {
+      std::vector<std::unique_ptr<Field>> both;
+      both.push_back(std::move(s.background_));
+      both.push_back(std::move(mesh));
+      s.background_ = make_min_field(std::move(both), "the minimum of the model's field and " + *overrides.size_from);
+    } else {
+      s.background_ = std::move(mesh);
+    }
+  }
   if (s.from_points_) {
     for (const Point& p : model.points()) {
       if (p.lc > 0.0) s.point_lc_.emplace_back(p.id, p.lc);
@@ -98,7 +143,46 @@ SizeField SizeField::from_model(const Model& model, const SizeOverrides& overrid
   }
   double diagonal = model.bbox().diagonal();
   s.fallback_ = diagonal > 0.0 ? diagonal : 1.0;
+  s.domain_ = model.bbox();
+
+  s.from_curvature_ = model.size.from_curvature;
+  if (s.from_curvature_ > 0) {
+    for (const Curve& c : model.curves()) {
+      if (c.kind() == CurveKind::line) continue;
+      const std::vector<double>& breaks = c.breaks();
+      for (std::size_t piece = 0; piece + 1 < breaks.size(); ++piece) {
+        for (int k = 0; k < kCurvatureSamplesPerPiece; ++k) {
+          double u = breaks[piece] + (breaks[piece + 1] - breaks[piece]) * (k + 0.5) / kCurvatureSamplesPerPiece;
+          double h = curvature_size(c, u, s.from_curvature_);
+          if (std::isfinite(h)) s.curvature_samples_.emplace_back(c.eval(u), h);
+        }
+      }
+    }
+  }
+
+  double g = overrides.gradation == -1.0 ? kDefaultGradation : overrides.gradation;
+  if (!(g >= 0.0) || !std::isfinite(g)) {
+    throw InvalidSizeField(
+        fmt::format("the gradation must be a finite number >= 0 (0 = off), got {}", overrides.gradation),
+        SourceLocation{"--gradation", 0, 0});
+  }
+  s.gradation_ = g;
+  if (s.gradation_ > 0.0) s.grade();
   return s;
+}
+
+void SizeField::grade() {
+  graded_.reset();
+  if (!(gradation_ > 0.0) || domain_.empty()) return;
+  // The sources are graded as the mesher sees them: clamped and scaled.
+  std::vector<SizeSample> sources;
+  sources.reserve(curvature_samples_.size());
+  for (const auto& [at, h] : curvature_samples_) sources.push_back({at, std::clamp(h, min_, max_) * factor_});
+  UngradedSize rho(*this);
+  GradationOptions options;
+  options.cell_fraction = kGradationCellFraction;
+  options.max_nodes = kGradationMaxNodes;
+  graded_ = graded_field(rho, sources, domain_, gradation_, options);
 }
 
 SizeField SizeField::constant(double h) {
@@ -113,6 +197,7 @@ SizeField SizeField::constant(double h) {
 
 void SizeField::set_boundary_extension(std::shared_ptr<const Field> extension) {
   extension_ = std::move(extension);
+  if (gradation_ > 0.0) grade();
 }
 
 double SizeField::combine(Vec2 p, double point_lc) const {
@@ -151,10 +236,21 @@ double SizeField::finish(Vec2 p, double raw) const {
   return h;
 }
 
-double SizeField::operator()(Vec2 p) const { return finish(p, combine(p, 0.0)); }
+double SizeField::operator()(Vec2 p) const {
+  if (graded_) {
+    double h = graded_->value(p);
+    if (h > 0.0 && std::isfinite(h)) return h;
+    // Undefined there: the ungraded size says why (and throws).
+  }
+  return finish(p, combine(p, 0.0));
+}
 
 double SizeField::at_or_nan(Vec2 p) const noexcept {
   try {
+    if (graded_) {
+      double h = graded_->value(p);
+      return h > 0.0 && std::isfinite(h) ? h : NAN;
+    }
     return finish(p, combine(p, 0.0));
   } catch (const Error&) {
     return NAN;
@@ -176,7 +272,11 @@ double SizeField::point_size_on_curve(const Curve& curve, double u) const {
 }
 
 double SizeField::on_curve(const Curve& curve, double u, Vec2 at) const {
-  return finish(at, combine(at, point_size_on_curve(curve, u)));
+  double raw = combine(at, point_size_on_curve(curve, u));
+  if (from_curvature_ > 0) raw = std::fmin(raw, curvature_size(curve, u, from_curvature_));
+  double h = finish(at, raw);
+  if (graded_) h = std::fmin(h, graded_->value(at));  // fmin: a NaN (no size) leaves h
+  return h;
 }
 
 std::string SizeField::describe() const {
