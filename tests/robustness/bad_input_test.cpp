@@ -203,6 +203,18 @@ TEST(BadInputLimits, MaxElementsPrintsThePrediction) {
                    {"--size", "1e-4"}});
 }
 
+// Point sizes of 1e-5 on the unit square (2.3e10 predicted triangles): today the prediction
+// comes after the size extension from the boundary, whose bucket grid over the 8e5 boundary
+// triangles (slivers spanning the square) takes minutes and 13 GB before the refusal. Reported
+// to the lead (docs/robustness.md, findings); enable once the refusal comes first.
+TEST(BadInputLimits, DISABLED_TinyPointSizesAreRefusedQuickly) {
+  std::string square = kSquareLoop + "Plane Surface(1) = {1};\n";
+  for (std::size_t at = square.find("0.2}"); at != std::string::npos; at = square.find("0.2}")) {
+    square.replace(at, 3, "1e-5");
+  }
+  expect_rejected({"tiny.geo", square, {"error: the mesh would have about 2.31e+10 triangles"}});
+}
+
 TEST(BadInputFiles, NotText) {
   expect_rejected({"nul.geo", std::string("Point(1) = {0, 0, 0};\0\0\0", 24),
                    {"nul.geo:1:22: error: this is not a text file: it contains a NUL byte"}});
