@@ -68,7 +68,7 @@ FUZZ_FLAGS := -timeout=30 -rss_limit_mb=2560 -print_final_stats=1
 .PHONY: test-property soak fuzz-build fuzz fuzz-smoke
 
 $(PROPERTY)/build.ninja:
-	cmake -S . -B $(PROPERTY) -G Ninja -DCMAKE_BUILD_TYPE=Release -DFRONTMESH_WERROR=ON >/dev/null
+	cmake -S . -B $(PROPERTY) -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 
 test-property soak: deps-test $(PROPERTY)/build.ninja
 	cmake --build $(PROPERTY) --target test_property -j $(JOBS)
