@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "frontmesh/core.h"
+#include "frontmesh/sizing.h"
 #include "muparser_reference.h"
 
 namespace frontmesh {
@@ -697,6 +698,24 @@ TEST(Expression, OneExpressionFromManyThreads) {
   run(1, a_again);
   EXPECT_EQ(a, a_again);
   EXPECT_EQ(b, a_again);
+}
+
+TEST(Expression, OneMathEvalFieldFromManyThreads) {
+  // MathEvalField keeps no evaluation state: one object shared by threads gives the serial values.
+  const std::unique_ptr<Field> field = make_math_eval_field(kF5, 1);
+  auto run = [&field](std::vector<double>& out) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = field->value({-1.0 + 3.0 * static_cast<double>(i % 173) / 173.0, -1.0 + 3.0 * static_cast<double>(i % 211) / 211.0});
+  };
+  std::vector<double> a(20000), b(20000), serial(20000);
+  std::thread first(run, std::ref(a));
+  std::thread second(run, std::ref(b));
+  first.join();
+  second.join();
+  run(serial);
+  EXPECT_EQ(a, serial);
+  EXPECT_EQ(b, serial);
+  EXPECT_EQ(serial[5], field->value({-1.0 + 15.0 / 173.0, -1.0 + 15.0 / 211.0}));
 }
 
 }  // namespace

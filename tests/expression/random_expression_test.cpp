@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "frontmesh/sizing.h"
 #include "muparser_reference.h"
 #include "support/paths.h"
 
@@ -60,6 +61,7 @@ TEST(ExpressionRandom, NacaFieldsMatchMuparser) {
     const CompiledExpression fast = CompiledExpression::compile(text, kXyz);
     const CompiledExpression exact = CompiledExpression::compile(text, kXyz, kExact);
     const CompiledExpression as_muparser = CompiledExpression::compile(text, kXyz, kMuparser);
+    const std::unique_ptr<Field> field = make_math_eval_field(text, 1);
     std::mt19937_64 random(12345);
     std::uniform_real_distribution<double> coordinate(-2.0, 3.0);
     int equal = 0;
@@ -72,6 +74,9 @@ TEST(ExpressionRandom, NacaFieldsMatchMuparser) {
       const double reference = as_math_eval.eval(x, y);
       ASSERT_TRUE(same(exact.evaluate(v), as_written.eval(x, y))) << "at " << x << ", " << y;
       ASSERT_TRUE(same(as_muparser.evaluate(v), reference)) << "at " << x << ", " << y;
+      if (i % 10 == 0) {
+        ASSERT_TRUE(same(field->value({x, y}), reference)) << "MathEvalField at " << x << ", " << y;
+      }
       const double relative = std::fabs(ours - reference) / std::fabs(reference);
       ASSERT_LE(relative, 4e-16) << "at " << x << ", " << y << ": " << ours << " vs " << reference;
       worst = std::max(worst, relative);
