@@ -30,6 +30,8 @@ if(FRONTMESH_SANITIZE)
   target_link_options(frontmesh_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+# muparser: only the reference of tests/expression and bench_expression (the library compiles
+# MathEval expressions itself, src/sizing/expression.h).
 find_package(muparser REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -46,7 +48,7 @@ target_include_directories(frontmesh PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(frontmesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(frontmesh PRIVATE muparser::muparser fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(frontmesh PRIVATE fmt::fmt nlohmann_json::nlohmann_json
                                         PkgConfig::CAIRO Threads::Threads
                       PUBLIC $<BUILD_INTERFACE:frontmesh_flags>)
 target_compile_definitions(frontmesh PRIVATE FRONTMESH_VERSION="${PROJECT_VERSION}")
