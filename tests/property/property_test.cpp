@@ -32,8 +32,18 @@ using testing::RandomModelOptions;
 
 constexpr int kShards = 8;
 
-// Seeds that once failed (none so far with the default options); they run in every build.
-constexpr std::uint64_t kRegressionSeeds[] = {1, 2, 3};
+// Seeds that once failed; they run in every build. 99 ... 4856: the generator's sampled
+// simplicity check missed a crossing of two neighbouring curves near their shared corner, which
+// validate() found (the generator now redraws what validate() rejects).
+constexpr std::uint64_t kRegressionSeeds[] = {1,    2,    3,    99,   374,  379,  1605, 1937,
+                                              2286, 2443, 2551, 2896, 3333, 3455, 3590, 4856};
+
+// Valid models mesh() fails on: the outer loop is one periodic BSpline and the sizes are point
+// sizes, which a curve without end points does not receive, so the loop gets three chords that
+// cut through the domain and cross the holes ("the boundary edge ... crosses the boundary
+// edge ..." or "the region on the left of the loops is unbounded"). Found by the first run of
+// 10,000 seeds; reported to the lead (docs/robustness.md, findings).
+constexpr std::uint64_t kPeriodicOuterLoopSeeds[] = {522, 634, 2546, 3162, 3602};
 
 std::uint64_t environment_number(const char* name, std::uint64_t fallback) {
   const char* text = std::getenv(name);
@@ -153,6 +163,14 @@ TEST(RandomModels, GeoTextReproducesTheModel) {
     copy.model = read;
     ASSERT_EQ(mesh_problem(copy, &reread), "");
     EXPECT_TRUE(direct == reread) << "seed " << seed;
+  }
+}
+
+TEST(RandomDomainsFindings, DISABLED_PeriodicOuterLoopWithPointSizes) {
+  RandomModelOptions options;
+  options.allow_point_sizes_on_periodic_outer_loop = true;
+  for (std::uint64_t seed : kPeriodicOuterLoopSeeds) {
+    EXPECT_EQ(mesh_problem(random_model(seed, options)), "") << "seed " << seed;
   }
 }
 

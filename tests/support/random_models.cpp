@@ -334,6 +334,14 @@ struct SizeShape {
   bool point_sizes = false;
 };
 
+SizeShape draw_size_constant() {
+  SizeShape s;
+  s.name = "constant";
+  s.f = [](Vec2) { return 1.0; };
+  s.text = [](const std::string&, const std::string&) { return std::string("1"); };
+  return s;
+}
+
 SizeShape draw_size(Choices& c, const BBox& box, bool clamped) {
   const double theta = c.uniform(0, 2 * kPi), ct = std::cos(theta), st = std::sin(theta);
   // The range of the projection on the direction theta over the box.
@@ -594,12 +602,13 @@ RandomModel random_model(std::uint64_t seed, const RandomModelOptions& options) 
   return m;
 }
 
-RandomModel random_model(Choices& c, const RandomModelOptions& options) {
+// One draw; with `fallback` the geometry is the regular hexagon at once.
+static RandomModel draw_model(Choices& c, const RandomModelOptions& options, bool fallback) {
   Attempt a;
   Sampled samples;
   std::vector<std::vector<double>> gaps;
   for (int attempt = 0;; ++attempt) {
-    if (attempt > 40) {  // the draws keep failing: a regular hexagon, always valid
+    if (attempt > 40 || fallback) {  // the draws keep failing: a regular hexagon, always valid
       a = fallback_geometry();
       samples = sample(a.draft);
       bool simple = true;
@@ -622,6 +631,13 @@ RandomModel random_model(Choices& c, const RandomModelOptions& options) {
 
   // Size: f scaled by s so that the predicted count lands in the target range.
   SizeShape shape = draw_size(c, box, options.clamp_linear_sizes);
+  // A periodic BSpline has no end points, so point sizes do not reach it: as the outer loop it
+  // would get the fewest segments a loop may have (three chords cutting through the domain).
+  // Such models are the finding of RandomDomainsFindings.PeriodicOuterLoopWithPointSizes.
+  const bool outer_periodic = d.loops[0].size() == 1 && d.built[static_cast<std::size_t>(std::abs(d.loops[0][0]) - 1)].periodic();
+  for (int redraw = 0; outer_periodic && shape.point_sizes && !options.allow_point_sizes_on_periodic_outer_loop; ++redraw) {
+    shape = redraw < 8 ? draw_size(c, box, options.clamp_linear_sizes) : draw_size_constant();
+  }
   const double target = c.uniform(options.target_min, options.target_max);
   const double integral = inverse_square_integral(samples, box, shape.f);
   double s = std::sqrt(integral / (kEquilateral * target));
@@ -735,6 +751,21 @@ RandomModel random_model(Choices& c, const RandomModelOptions& options) {
                               options_to_arguments(m.options));
   m.geo = model_to_geo(m.model);
   return m;
+}
+
+RandomModel random_model(Choices& c, const RandomModelOptions& options) {
+  // The sampled checks above can miss a crossing near a shared corner that validate() finds
+  // (sampling 24 points per curve): with ensure_valid such draws are redrawn, at most 8 times
+  // before the hexagon.
+  for (int round = 0;; ++round) {
+    RandomModel m = draw_model(c, options, round >= 8);
+    if (!options.ensure_valid || round >= 8) return m;
+    try {
+      validate(m.model);
+      return m;
+    } catch (const InvalidGeometry&) {
+    }
+  }
 }
 
 std::string model_to_geo(const Model& model) {
