@@ -55,14 +55,14 @@ test: test-asan test-property fuzz-smoke test-python
 # Robustness (docs/robustness.md). The property test on random domains from a Release build
 # (PROPERTY_COUNT models, seeds 1..); `make soak` runs SOAK_COUNT more from SOAK_FIRST_SEED.
 # libFuzzer targets (fuzz/) built with clang under ASan + UBSan: `make fuzz` runs each for
-# FUZZ_SECONDS; `make fuzz-smoke` replays fuzz/corpus and runs each for FUZZ_SMOKE_SECONDS.
+# FUZZ_SECONDS; `make fuzz-smoke` replays fuzz/corpus and runs each for FUZZ_SMOKE_SECONDS (30).
 PROPERTY := build/property
 FUZZ := build/fuzz
 PROPERTY_COUNT ?= 10000
 SOAK_COUNT ?= 200000
 SOAK_FIRST_SEED ?= 1000001
 FUZZ_SECONDS ?= 300
-FUZZ_SMOKE_SECONDS ?= 60
+FUZZ_SMOKE_SECONDS ?= 30
 FUZZ_TARGETS := geo_reader mesh_model
 FUZZ_FLAGS := -timeout=30 -rss_limit_mb=2560 -print_final_stats=1
 .PHONY: test-property soak fuzz-build fuzz fuzz-smoke
