@@ -110,7 +110,8 @@ class SizeField {
   bool needs_boundary_extension() const { return extend_from_boundary_ && has_point_sizes_; }
   // The field that extends the boundary sizes inside (built by the mesher from the boundary mesh).
   // Its values are raw point sizes: they are clamped and scaled like every other source. With a
-  // gradation, the graded field is built again over the sources including the extension.
+  // gradation and point sizes to extend, the graded field is built here (from_model leaves it
+  // for this call, so that it is built once, over the sources including the extension).
   void set_boundary_extension(std::shared_ptr<const Field> extension);
   // The raw point size (lc) at parameter u of a curve, interpolated between its end points;
   // 0 when the points give none.

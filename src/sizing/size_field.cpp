@@ -47,7 +47,7 @@ constexpr int kCurvatureSamplesPerPiece = 16;
 constexpr double kGradationCellFraction = 2.0;
 // And its budget: bounds the cost on huge meshes (the grading runs before --time-limit and
 // --max-elements can stop anything); beyond it the correction is coarser, never above rho.
-constexpr std::size_t kGradationMaxNodes = 400'000;
+constexpr std::size_t kGradationMaxNodes = 100'000;
 
 class ConstantField final : public Field {
  public:
@@ -62,8 +62,10 @@ class ConstantField final : public Field {
 
 }  // namespace
 
-// Chosen by measurement (docs/sizing.md, bench/gradation_study.py).
-const double kDefaultGradation = 0.3;
+// Off by default. Measured (docs/sizing.md, bench/gradation_study.py): 0.3 raises alpha_min on
+// both shared cases, but the grading runs before --time-limit and --max-elements can act and
+// costs seconds on meshes of millions of triangles, so it is asked for explicitly.
+const double kDefaultGradation = 0.0;
 
 std::unique_ptr<Field> make_function_field(std::function<double(Vec2)> function, std::string description) {
   return std::make_unique<FunctionField>(std::move(function), std::move(description));
@@ -167,7 +169,9 @@ SizeField SizeField::from_model(const Model& model, const SizeOverrides& overrid
         SourceLocation{"--gradation", 0, 0});
   }
   s.gradation_ = g;
-  if (s.gradation_ > 0.0) s.grade();
+  // With point sizes to extend inside, the mesher sets the extension next, and the grading is
+  // done then, once, over all the sources (the boundary sizes are then not graded).
+  if (s.gradation_ > 0.0 && !s.needs_boundary_extension()) s.grade();
   return s;
 }
 

@@ -63,11 +63,15 @@ Mesh.MeshSizeMin = 0.2;
 Mesh.MeshSizeMax = 0.6;
 Mesh.MeshSizeFactor = 0.5;
 )");
-  SizeField size = SizeField::from_model(doc.model);
+  // Without the gradation (on by default: this size grows at 0.5 > kDefaultGradation).
+  SizeOverrides ungraded;
+  ungraded.gradation = 0.0;
+  SizeField size = SizeField::from_model(doc.model, ungraded);
   EXPECT_DOUBLE_EQ(size({0.1, 0}), 0.2 * 0.5);  // clamped up to min, then scaled
   EXPECT_DOUBLE_EQ(size({0.4, 0}), 0.4 * 0.5);
   EXPECT_DOUBLE_EQ(size({0.9, 0}), 0.6 * 0.5);  // clamped down to max, then scaled
   SizeOverrides more;
+  more.gradation = 0.0;
   more.factor = 2.0;  // --size-factor multiplies Mesh.MeshSizeFactor
   EXPECT_DOUBLE_EQ(SizeField::from_model(doc.model, more)({0.4, 0}), 0.4);
 }
