@@ -50,9 +50,10 @@ coarsening more than 2 times. The size at a node is the geometric mean of h' ove
 around it. frontmesh interpolates these node values linearly.
 
 Remeshing. The node sizes go to size<N>.msh, MSH 4.1 with the mesh and a $NodeData view named
-"size", and the next mesh is `frontmesh naca0012.geo --size-from size<N>.msh`. When the frontmesh
-command line has no --size-from, the Python module meshes with a size callable instead. The
-callable interpolates the same node values: it locates the point in a triangle of the previous
+"size", and the next mesh is `frontmesh naca0012.geo --size-from size<N>.msh` (the command line
+reads the view and interpolates it linearly). With --module (or a frontmesh built before
+--size-from existed), the Python module meshes with a size callable instead. The callable
+interpolates the same node values: it locates the point in a triangle of the previous
 mesh (a grid per triangle-size level, barycentric coordinates), and outside the previous mesh
 (inside the airfoil) it takes the nearest boundary node's value. The first mesh is uniform
 (--size h0).

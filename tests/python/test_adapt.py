@@ -138,17 +138,39 @@ def test_gmsh_reads_the_size_file(run):
 
 
 def test_frontmesh_size_from_reads_the_size_file(run, cli):
-    """With --size-from, the command line meshes from the file as the module meshes from the
-    interpolating callable: the same data, so nearly the same number of triangles."""
+    """With --size-from, the command line meshes from the file: its edges conform to the file's
+    sizes as the numpy interpolator (independent code) evaluates them. (The Python module, which
+    samples the interpolating callable on its own quadtree, makes about 35 % more triangles of
+    the same data: its sampling is conservative, so counts are not compared.)"""
     rows, out, _ = run
-    if not adapt.has_size_from(cli):
-        pytest.xfail("the command line has no --size-from yet (the example meshes with the Python module)")
     size_path = out / rows[1]["size_file"]
     msh = out / "from_cli.msh"
     triangles_cli, _ = adapt.poisson.run_frontmesh(cli, EXAMPLE / "naca0012.geo", msh, "--size-from", size_path)
     points, triangles, sizes = read_size_msh(size_path)
-    module = frontmesh.mesh(str(EXAMPLE / "naca0012.geo"), size=adapt.SizeInterpolator(points, triangles, sizes))
-    assert triangles_cli == pytest.approx(module.triangle_count, rel=0.05)
+    interpolate = adapt.SizeInterpolator(points, triangles, sizes)
+    mesh_points, mesh_triangles = read_mesh_triangles(msh)
+    assert len(mesh_triangles) == triangles_cli
+    edges = np.unique(np.sort(np.concatenate(
+        [mesh_triangles[:, [0, 1]], mesh_triangles[:, [1, 2]], mesh_triangles[:, [2, 0]]]), axis=1), axis=0)
+    a, b = mesh_points[edges[:, 0]], mesh_points[edges[:, 1]]
+    middle = 0.5 * (a + b)
+    ratio = np.linalg.norm(a - b, axis=1) / np.asarray(interpolate(middle[:, 0], middle[:, 1]))
+    in_range = np.mean((ratio >= 1 / math.sqrt(2)) & (ratio <= math.sqrt(2)))
+    assert in_range >= 0.95, in_range
+    assert 0.9 < ratio.mean() < 1.1, ratio.mean()
+    # A missing size file is an input error (exit 2) naming the file.
+    missing = subprocess.run([cli, str(EXAMPLE / "naca0012.geo"), "--size-from", str(out / "absent.msh"),
+                              "-o", str(out / "never.msh")], capture_output=True, text=True)
+    assert missing.returncode == 2 and "absent.msh" in missing.stderr, missing.stderr
+
+
+def read_mesh_triangles(path):
+    """Points (x, y) and triangles (0-based) of an MSH file, read by meshio."""
+    import meshio
+
+    mesh = meshio.read(str(path))
+    triangles = np.concatenate([c.data for c in mesh.cells if c.type == "triangle"])
+    return mesh.points[:, :2], triangles
 
 
 def read_size_msh(path):
