@@ -6,8 +6,8 @@
 //      inside (Mesh.MeshSizeExtendFromBoundary); their minimum is taken;
 //   2. clamped to [Mesh.MeshSizeMin, Mesh.MeshSizeMax];
 //   3. multiplied by Mesh.MeshSizeFactor (and the command line's --size-factor);
-//   4. graded (--gradation G, on by default): lowered where it grows faster than G per unit
-//      length, so that |grad rho| <= G (graded_field in fields.h, an H-correction).
+//   4. graded when asked (--gradation G, off by default): lowered where it grows faster than G per
+//      unit length, so that |grad rho| <= G (graded_field in fields.h, an H-correction).
 // A background mesh (--size-from FILE.msh) and the curvature sizes of arcs and splines
 // (Mesh.MeshSizeFromCurvature = N, on the curves; inside through the gradation's cones) are
 // sources combined by min in step 1. docs/sizing.md describes all of it.
@@ -76,8 +76,8 @@ struct SizeOverrides {
   double gradation = -1.0;                // --gradation G (0 = off, -1 = kDefaultGradation)
 };
 
-// The gradation used when SizeOverrides::gradation is -1 (chosen by measurement on the shared
-// NACA0012 cases: docs/sizing.md).
+// The gradation used when SizeOverrides::gradation is -1: 0 (off). docs/sizing.md has the
+// measurements (0.3 raises alpha_min on the shared cases) and why it is not on by default.
 extern const double kDefaultGradation;
 
 class SizeField {
