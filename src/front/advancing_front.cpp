@@ -40,7 +40,14 @@ class Advancer {
       : points_(boundary),
         size_(size),
         options_(options),
-        index_(bounds(boundary), [&size](Vec2 p) { return size.at_or_nan(p); }, 2.5),
+        // The index's leaves follow rho: its construction evaluates rho a few times per leaf
+        // and may be long for fine meshes, so it watches the time limit too.
+        index_(bounds(boundary),
+               [&size, monitor = options.monitor](Vec2 p) {
+                 if (monitor) monitor->poll("the advancing front (spatial index)");
+                 return size.at_or_nan(p);
+               },
+               2.5),
         front_(points_, index_, options.strategy, options.seed) {
     for (const std::vector<std::uint32_t>& loop : loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) front_.add(loop[i], loop[(i + 1) % loop.size()]);
