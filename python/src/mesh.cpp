@@ -111,6 +111,9 @@ struct Keywords {
   bool boundary_only;
   double max_elements;
   py::object time_limit;
+  py::object size_from;
+  py::object gradation;
+  int threads;
 };
 
 Options make_options(const Keywords& k) {
@@ -146,6 +149,18 @@ Options make_options(const Keywords& k) {
     }
     o.time_limit = seconds;
   }
+  if (!k.size_from.is_none()) {
+    o.size_from = py::module_::import("os").attr("fspath")(k.size_from).cast<std::string>();
+  }
+  if (!k.gradation.is_none()) {
+    double g = k.gradation.cast<double>();
+    if (!(g >= 0.0) || !std::isfinite(g)) {
+      throw UsageError(fmt::format("gradation must be a finite number >= 0 (0 = off), got {}", g));
+    }
+    o.gradation = g;
+  }
+  if (k.threads < 0) throw UsageError(fmt::format("threads must be >= 0 (0 = all cores), got {}", k.threads));
+  o.threads = k.threads;
   return o;
 }
 
@@ -267,7 +282,8 @@ py::dict summary_dict(const QualitySummary& q) {
 
 const char* const kMeshDoc =
     R"doc(frontmesh.mesh(source, *, strategy="heap", smooth=None, size_factor=1.0, size=None, seed=1,
-               triangulator="incremental", boundary_only=False, max_elements=2e8, time_limit=None) -> Mesh
+               triangulator="incremental", boundary_only=False, max_elements=2e8, time_limit=None,
+               size_from=None, gradation=None, threads=0) -> Mesh
 
 Meshes a model with the heap-driven advancing front (the command line's pipeline).
 
@@ -308,6 +324,15 @@ max_elements : float
     Refuse (LimitExceeded) a mesh predicted to have more triangles than this.
 time_limit : float or None
     Stop with TimeLimitExceeded after this many seconds of meshing (None: no limit).
+size_from : str, os.PathLike or None
+    A mesh file (MSH 4.1/2.2) with node data "size" (or a first $NodeData): its linear
+    interpolation is combined with the model's own size by min (--size-from).
+gradation : float or None
+    Limit the size's growth to |grad h| <= gradation before meshing (0 = off; None: the
+    command line's default, off). docs/sizing.md has the measured effect.
+threads : int
+    Worker threads for the surfaces of a multi-surface model (0 = all cores); the mesh is the
+    same whatever the number.
 
 Returns
 -------
@@ -337,7 +362,8 @@ Example
 
 const char* const kMeshModelDoc =
     R"doc(frontmesh.mesh_model(model, *, strategy="heap", smooth=None, size_factor=1.0, size=None, seed=1,
-                     triangulator="incremental", boundary_only=False, max_elements=2e8, time_limit=None) -> Mesh
+                     triangulator="incremental", boundary_only=False, max_elements=2e8, time_limit=None,
+               size_from=None, gradation=None, threads=0) -> Mesh
 
 Meshes a Model built with frontmesh.Model (or read with Model.from_geo). The keywords are those
 of frontmesh.mesh (see help(frontmesh.mesh)); the model is copied first, so it may be changed
@@ -644,31 +670,34 @@ input hash, version) as a str; also written to `path` when given (atomically).)d
       "mesh",
       [](py::object source, std::string strategy, py::object smooth, double size_factor,
          py::object size, std::uint64_t seed, std::string triangulator, bool boundary_only,
-         double max_elements, py::object time_limit) {
-        Keywords k{
-            std::move(strategy),     std::move(smooth), size_factor,  std::move(size),      seed,
-            std::move(triangulator), boundary_only,     max_elements, std::move(time_limit)};
+         double max_elements, py::object time_limit, py::object size_from, py::object gradation,
+         int threads) {
+        Keywords k{std::move(strategy),   std::move(smooth),    size_factor,         std::move(size),
+                   seed,                  std::move(triangulator), boundary_only,    max_elements,
+                   std::move(time_limit), std::move(size_from), std::move(gradation), threads};
         if (py::isinstance<PyModel>(source)) return run(source.cast<PyModel>(), k);
         py::object path = py::module_::import("os").attr("fspath")(source);
         return run(read_model_file(path.cast<std::string>()), k);
       },
       "source"_a, py::kw_only(), "strategy"_a = "heap", "smooth"_a = py::none(),
       "size_factor"_a = 1.0, "size"_a = py::none(), "seed"_a = 1, "triangulator"_a = "incremental",
-      "boundary_only"_a = false, "max_elements"_a = 200e6, "time_limit"_a = py::none(), kMeshDoc);
+      "boundary_only"_a = false, "max_elements"_a = 200e6, "time_limit"_a = py::none(),
+      "size_from"_a = py::none(), "gradation"_a = py::none(), "threads"_a = 0, kMeshDoc);
   m.def(
       "mesh_model",
       [](const PyModel& model, std::string strategy, py::object smooth, double size_factor,
          py::object size, std::uint64_t seed, std::string triangulator, bool boundary_only,
-         double max_elements, py::object time_limit) {
-        Keywords k{
-            std::move(strategy),     std::move(smooth), size_factor,  std::move(size),      seed,
-            std::move(triangulator), boundary_only,     max_elements, std::move(time_limit)};
+         double max_elements, py::object time_limit, py::object size_from, py::object gradation,
+         int threads) {
+        Keywords k{std::move(strategy),   std::move(smooth),    size_factor,         std::move(size),
+                   seed,                  std::move(triangulator), boundary_only,    max_elements,
+                   std::move(time_limit), std::move(size_from), std::move(gradation), threads};
         return run(model, k);
       },
       "model"_a, py::kw_only(), "strategy"_a = "heap", "smooth"_a = py::none(),
       "size_factor"_a = 1.0, "size"_a = py::none(), "seed"_a = 1, "triangulator"_a = "incremental",
       "boundary_only"_a = false, "max_elements"_a = 200e6, "time_limit"_a = py::none(),
-      kMeshModelDoc);
+      "size_from"_a = py::none(), "gradation"_a = py::none(), "threads"_a = 0, kMeshModelDoc);
 }
 
 }  // namespace frontmesh::python

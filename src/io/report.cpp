@@ -135,6 +135,10 @@ Json report(const ReportInput& in) {
   options["size_expression"] = o.size_expression ? Json(*o.size_expression) : Json(nullptr);
   options["max_elements"] = o.max_elements;
   options["time_limit"] = o.time_limit;
+  options["size_from"] = o.size_from ? Json(*o.size_from) : Json(nullptr);
+  options["gradation"] = in.result.size.gradation();  // the one used (0 = off)
+  options["max_memory_gib"] = o.max_memory_gib;
+  options["threads"] = o.threads;
   r["options"] = options;
 
   r["counts"] = counts(mesh, stats);

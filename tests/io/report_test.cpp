@@ -36,6 +36,9 @@ TEST(Report, KeysAndValuesOfTheNacaMesh) {
   EXPECT_EQ(r["options"]["smooth"], 3);
   EXPECT_EQ(r["options"]["size_expression"], "0.1");
   EXPECT_EQ(r["options"]["smoothing_sweeps"], result.stats.smoothing_sweeps);
+  EXPECT_TRUE(r["options"]["size_from"].is_null());
+  EXPECT_EQ(r["options"]["gradation"], result.size.gradation());
+  EXPECT_EQ(r["options"]["threads"], 0);
 
   const Mesh& mesh = result.mesh;
   const Json& c = r["counts"];

@@ -702,3 +702,35 @@ def test_help_is_useful():
             if not name.startswith("_"):
                 assert getattr(member, "__doc__", None), f"{cls.__name__}.{name} has no docstring"
     assert frontmesh.__doc__ and frontmesh.__version__
+
+
+def test_threads_gradation_and_size_from_keywords(tmp_path):
+    three = str(REPO / "examples" / "three_surfaces.geo")
+    one = frontmesh.mesh(three, threads=1)
+    two = frontmesh.mesh(three, threads=2)
+    assert np.array_equal(one.points, two.points) and np.array_equal(one.triangles, two.triangles)
+    with pytest.raises(frontmesh.UsageError, match="threads must be >= 0"):
+        frontmesh.mesh(three, threads=-1)
+
+    naca = naca_path()
+    plain = frontmesh.mesh(naca, gradation=0)
+    graded = frontmesh.mesh(naca, gradation=0.3)
+    assert graded.quality()[0].min() > plain.quality()[0].min()  # docs/sizing.md: 0.82 -> 0.85
+    with pytest.raises(frontmesh.UsageError, match="gradation"):
+        frontmesh.mesh(naca, gradation=-1)
+
+    # A background mesh asking for half the size everywhere: about four times the triangles.
+    coarse = frontmesh.mesh(three, size=0.1)
+    path = tmp_path / "size.msh"
+    lines = ["$MeshFormat", "2.2 0 8", "$EndMeshFormat", "$Nodes", str(len(coarse.points))]
+    lines += ["%d %.17g %.17g 0" % (i + 1, x, y) for i, (x, y) in enumerate(coarse.points)]
+    lines += ["$EndNodes", "$Elements", str(len(coarse.triangles))]
+    lines += ["%d 2 2 0 1 %d %d %d" % (i + 1, a + 1, b + 1, c + 1) for i, (a, b, c) in enumerate(coarse.triangles)]
+    lines += ["$EndElements", "$NodeData", "1", '"size"', "1", "0.0", "3", "0", "1", str(len(coarse.points))]
+    lines += ["%d 0.05" % (i + 1) for i in range(len(coarse.points))]
+    lines += ["$EndNodeData"]
+    path.write_text("\n".join(lines) + "\n")
+    fine = frontmesh.mesh(three, size="0.1", size_from=path)
+    assert 3.0 < len(fine.triangles) / len(coarse.triangles) < 5.0
+    with pytest.raises(frontmesh.InputError):
+        frontmesh.mesh(three, size_from=tmp_path / "missing.msh")
