@@ -98,6 +98,9 @@ class SizeField {
   // The same without the check: NaN where rho is not a positive finite number (for trial points
   // that may lie outside the domain, where the size need not be defined).
   double at_or_nan(Vec2 p) const noexcept;
+  // The same with `point_lc` (> 0) standing for the point sizes' extension at p (the mesher's
+  // prediction before the extension is built); the gradation is not applied.
+  double at_or_nan(Vec2 p, double point_lc) const noexcept;
   // rho at parameter u of a curve of the model: as operator() at curve.eval(u), plus the points'
   // lc interpolated linearly in u between the curve's end points (Mesh.MeshSizeFromPoints) and
   // the curvature size 2 pi R(u) / N (Mesh.MeshSizeFromCurvature = N), by min.

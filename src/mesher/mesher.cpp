@@ -57,18 +57,23 @@ LocalSurface local_surface(const Model& model, const BoundaryMesh& boundary, int
 
 // Gmsh's Mesh.MeshSizeExtendFromBoundary: the point sizes at the boundary nodes, interpolated
 // linearly on the triangulation of the boundary nodes of each surface.
-std::shared_ptr<const Field> boundary_extension(const Model& model, const BoundaryMesh& boundary,
-                                                const SizeField& size) {
+// The raw point size at each boundary node (nodes without one: the largest size given, so they
+// do not refine).
+std::vector<double> boundary_point_sizes(const Model& model, const BoundaryMesh& boundary, const SizeField& size) {
   std::vector<double> values(boundary.nodes.size(), 0.0);
   for (std::size_t v = 0; v < boundary.nodes.size(); ++v) {
     const NodeEntity& e = boundary.node_entity[v];
     values[v] = e.dim == 0 ? size.point_size(e.tag) : size.point_size_on_curve(model.curve(e.tag), e.u);
   }
-  // Nodes without a size (points without lc): the largest size given, so they do not refine.
   double largest = *std::max_element(values.begin(), values.end());
   for (double& v : values) {
     if (!(v > 0.0)) v = largest;
   }
+  return values;
+}
+
+std::shared_ptr<const Field> boundary_extension(const Model& model, const BoundaryMesh& boundary,
+                                                std::vector<double> values) {
   std::vector<Triangle> triangles;
   for (const PlaneSurface& surface : model.surfaces()) {
     LocalSurface local = local_surface(model, boundary, surface.id);
@@ -81,10 +86,12 @@ std::shared_ptr<const Field> boundary_extension(const Model& model, const Bounda
 
 // The integral of dA / (sqrt(3)/4 rho^2) over one triangle, by recursive splitting into four
 // where the one-point rule and the rule on the four children disagree (relative 1 %).
-double triangle_count_integral(const SizeField& size, Vec2 a, Vec2 b, Vec2 c, int depth, std::size_t& budget) {
+// size(p) gives rho at p (NaN or <= 0 where undefined: no contribution).
+template <class Size>
+double triangle_count_integral(const Size& size, Vec2 a, Vec2 b, Vec2 c, int depth, std::size_t& budget) {
   constexpr double kEquilateral = 0.4330127018922193;  // sqrt(3) / 4
   auto density = [&size](Vec2 p) {
-    double h = size.at_or_nan(p);
+    double h = size(p);
     return h > 0.0 ? 1.0 / (kEquilateral * h * h) : 0.0;
   };
   double area = 0.5 * std::fabs(cross(b - a, c - a));
@@ -101,7 +108,12 @@ double triangle_count_integral(const SizeField& size, Vec2 a, Vec2 b, Vec2 c, in
          triangle_count_integral(size, ab, bc, ca, depth - 1, budget);
 }
 
-double predicted_triangles(const Model& model, const BoundaryMesh& boundary, const SizeField& size) {
+// The predicted triangle count, integrated over the triangulation of each surface's boundary
+// nodes. With `point_sizes` (the raw lc per boundary node), the point sizes' extension is
+// interpolated linearly in those very triangles, as the extension field will be: the count is
+// known before that field (whose point location structure is costly for huge meshes) is built.
+double predicted_triangles(const Model& model, const BoundaryMesh& boundary, const SizeField& size,
+                           const std::vector<double>* point_sizes = nullptr) {
   double total = 0.0;
   std::size_t budget = 4'000'000;  // rho evaluations at most, whatever the size of the mesh
   for (const PlaneSurface& surface : model.surfaces()) {
@@ -110,7 +122,20 @@ double predicted_triangles(const Model& model, const BoundaryMesh& boundary, con
     std::size_t share = std::max<std::size_t>(budget / std::max<std::size_t>(triangles.size(), 1), 16);
     for (const Triangle& t : triangles) {
       std::size_t mine = share;
-      total += triangle_count_integral(size, local.points[t[0]], local.points[t[1]], local.points[t[2]], 24, mine);
+      Vec2 a = local.points[t[0]], b = local.points[t[1]], c = local.points[t[2]];
+      if (point_sizes) {
+        double la = (*point_sizes)[local.global[t[0]]], lb = (*point_sizes)[local.global[t[1]]],
+               lc = (*point_sizes)[local.global[t[2]]];
+        double twice_area = cross(b - a, c - a);
+        auto rho = [&](Vec2 p) {
+          if (twice_area == 0.0) return size.at_or_nan(p, std::min({la, lb, lc}));
+          double wb = cross(p - a, c - a) / twice_area, wc = cross(b - a, p - a) / twice_area;
+          return size.at_or_nan(p, (1.0 - wb - wc) * la + wb * lb + wc * lc);
+        };
+        total += triangle_count_integral(rho, a, b, c, 24, mine);
+      } else {
+        total += triangle_count_integral([&size](Vec2 p) { return size.at_or_nan(p); }, a, b, c, 24, mine);
+      }
     }
   }
   return total;
@@ -272,16 +297,25 @@ MeshResult mesh(const Model& model, const Options& options) {
   front_options.strategy = options.strategy;
   front_options.seed = options.seed;
   front_options.monitor = &monitor;
-  if (size.needs_boundary_extension()) size.set_boundary_extension(boundary_extension(model, boundary, size));
-  // The predicted size of the mesh, checked against --max-elements before any work is done.
-  result.stats.predicted_triangles = predicted_triangles(model, boundary, size);
-  if (result.stats.predicted_triangles > options.max_elements) {
-    throw LimitExceeded(fmt::format(
-        "the mesh would have about {:.3g} triangles (the integral of dA / (sqrt(3)/4 rho^2) over the domain), "
-        "more than --max-elements {:.3g}; use a larger size (e.g. --size-factor) or raise --max-elements",
-        result.stats.predicted_triangles, options.max_elements));
+  // The predicted size of the mesh, checked against --max-elements and the memory before any
+  // work is done (with point sizes: before their extension is built, which is costly for huge
+  // meshes; the count is the same).
+  auto refuse_if_predicted_too_large = [&](double predicted) {
+    if (predicted > options.max_elements) {
+      throw LimitExceeded(fmt::format(
+          "the mesh would have about {:.3g} triangles (the integral of dA / (sqrt(3)/4 rho^2) over the domain), "
+          "more than --max-elements {:.3g}; use a larger size (e.g. --size-factor) or raise --max-elements",
+          predicted, options.max_elements));
+    }
+    refuse_if_too_large(options, predicted);
+  };
+  if (size.needs_boundary_extension()) {
+    std::vector<double> point_sizes = boundary_point_sizes(model, boundary, size);
+    refuse_if_predicted_too_large(predicted_triangles(model, boundary, size, &point_sizes));
+    size.set_boundary_extension(boundary_extension(model, boundary, std::move(point_sizes)));
   }
-  refuse_if_too_large(options, result.stats.predicted_triangles);
+  result.stats.predicted_triangles = predicted_triangles(model, boundary, size);
+  refuse_if_predicted_too_large(result.stats.predicted_triangles);
   // Stages (2)-(4) per surface: independent, so on --threads workers, each with its own copy of
   // the size field (fields keep evaluation state) and of the monitor (only the first reports
   // progress). The results are merged in surface order: the mesh does not depend on the threads.

@@ -261,6 +261,14 @@ double SizeField::at_or_nan(Vec2 p) const noexcept {
   }
 }
 
+double SizeField::at_or_nan(Vec2 p, double point_lc) const noexcept {
+  try {
+    return finish(p, combine(p, point_lc));
+  } catch (const Error&) {
+    return NAN;
+  }
+}
+
 double SizeField::on_curve(const Curve& curve, double u) const { return on_curve(curve, u, curve.eval(u)); }
 
 double SizeField::point_size(int point_id) const {
