@@ -116,8 +116,8 @@ class SizeField {
   // gradation and point sizes to extend, the graded field is built here (from_model leaves it
   // for this call, so that it is built once, over the sources including the extension).
   void set_boundary_extension(std::shared_ptr<const Field> extension);
-  // The raw point size (lc) at parameter u of a curve, interpolated between its end points;
-  // 0 when the points give none.
+  // The raw point size (lc) at parameter u of a curve, interpolated between its end points
+  // (a periodic curve, without end points: the smallest lc of its control points); 0 = none.
   double point_size_on_curve(const Curve& curve, double u) const;
   // The raw lc of a point (0 = none).
   double point_size(int point_id) const;

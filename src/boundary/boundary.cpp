@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "frontmesh/predicates.h"
 #include "geometry/quadrature.h"
 
 namespace frontmesh {
@@ -143,6 +144,12 @@ std::size_t BoundaryMesh::segment_count() const {
   return n;
 }
 
+namespace {
+std::set<std::size_t> curves_with_meeting_segments(const BoundaryMesh& mesh);
+BoundaryMesh build_boundary_mesh(const Model& model, const SizeField& size, const std::vector<SizeIntegral>& integrals,
+                                 const std::vector<int>& counts);
+}  // namespace
+
 BoundaryMesh discretize_boundary(const Model& model, const SizeField& size, const BoundaryOptions& options) {
   const std::vector<Curve>& curves = model.curves();
   std::vector<SizeIntegral> integrals;
@@ -176,6 +183,72 @@ BoundaryMesh discretize_boundary(const Model& model, const SizeField& size, cons
     }
   }
 
+  // Chords of coarse curves may cut through another loop (a hole near a curved boundary, a
+  // periodic curve with few points): the curves whose segments meet a segment they should not
+  // are split twice as finely until no two non-adjacent segments meet.
+  for (int round = 0;; ++round) {
+    BoundaryMesh mesh = build_boundary_mesh(model, size, integrals, counts);
+    std::set<std::size_t> bad = curves_with_meeting_segments(mesh);
+    std::size_t segments = mesh.segment_count();
+    if (bad.empty() || round == 30 || segments > 50'000'000) return mesh;
+    for (std::size_t i : bad) counts[i] *= 2;
+  }
+}
+
+namespace {
+
+// Curves (indices in model order) with a segment that meets a segment it shares no node with:
+// the polylines of the loops must be simple and disjoint, as the curves are. A uniform grid of
+// about the mean segment length finds the candidate pairs; the test is exact.
+std::set<std::size_t> curves_with_meeting_segments(const BoundaryMesh& mesh) {
+  struct Segment {
+    std::uint32_t a, b;
+    std::size_t curve;
+  };
+  std::vector<Segment> segments;
+  BBox box;
+  double length = 0.0;
+  for (std::size_t i = 0; i < mesh.curves.size(); ++i) {
+    const CurveDiscretization& d = mesh.curves[i];
+    for (std::size_t k = 0; k + 1 < d.nodes.size(); ++k) {
+      segments.push_back({d.nodes[k], d.nodes[k + 1], i});
+      length += norm(mesh.nodes[d.nodes[k + 1]] - mesh.nodes[d.nodes[k]]);
+    }
+  }
+  for (Vec2 p : mesh.nodes) box.add(p);
+  std::set<std::size_t> bad;
+  if (segments.size() < 2) return bad;
+  double cell = std::max(length / static_cast<double>(segments.size()),
+                         1e-9 * std::max(box.width(), box.height()));
+  if (!(cell > 0.0)) return bad;
+  auto column = [&](double x) { return static_cast<std::int64_t>(std::floor((x - box.lo.x) / cell)); };
+  auto row = [&](double y) { return static_cast<std::int64_t>(std::floor((y - box.lo.y) / cell)); };
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::uint32_t>> grid;
+  for (std::uint32_t s = 0; s < segments.size(); ++s) {
+    Vec2 p = mesh.nodes[segments[s].a], q = mesh.nodes[segments[s].b];
+    for (std::int64_t i = column(std::min(p.x, q.x)); i <= column(std::max(p.x, q.x)); ++i) {
+      for (std::int64_t j = row(std::min(p.y, q.y)); j <= row(std::max(p.y, q.y)); ++j) grid[{i, j}].push_back(s);
+    }
+  }
+  for (const auto& [key, ids] : grid) {
+    for (std::size_t x = 0; x < ids.size(); ++x) {
+      for (std::size_t y = x + 1; y < ids.size(); ++y) {
+        const Segment& s = segments[ids[x]];
+        const Segment& t = segments[ids[y]];
+        if (s.a == t.a || s.a == t.b || s.b == t.a || s.b == t.b) continue;
+        if (segments_intersect(mesh.nodes[s.a], mesh.nodes[s.b], mesh.nodes[t.a], mesh.nodes[t.b])) {
+          bad.insert(s.curve);
+          bad.insert(t.curve);
+        }
+      }
+    }
+  }
+  return bad;
+}
+
+BoundaryMesh build_boundary_mesh(const Model& model, const SizeField& size, const std::vector<SizeIntegral>& integrals,
+                                 const std::vector<int>& counts) {
+  const std::vector<Curve>& curves = model.curves();
   BoundaryMesh mesh;
   // Geometry points first: the ends of curves, in model point order.
   std::set<int> end_points;
@@ -218,6 +291,8 @@ BoundaryMesh discretize_boundary(const Model& model, const SizeField& size, cons
   }
   return mesh;
 }
+
+}  // namespace
 
 SurfaceBoundary surface_boundary(const Model& model, const BoundaryMesh& boundary, int surface_id) {
   const PlaneSurface& surface = model.surface(surface_id);

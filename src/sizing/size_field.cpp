@@ -277,7 +277,17 @@ double SizeField::point_size(int point_id) const {
 }
 
 double SizeField::point_size_on_curve(const Curve& curve, double u) const {
-  if (!has_point_sizes_ || curve.periodic()) return 0.0;
+  if (!has_point_sizes_) return 0.0;
+  if (curve.periodic()) {
+    // No end points: the smallest lc of its control points (else the closed curve would have
+    // no point size at all, and a handful of chords).
+    double smallest = 0.0;
+    for (int id : curve.point_ids()) {
+      double lc = point_size(id);
+      if (lc > 0.0 && (smallest == 0.0 || lc < smallest)) smallest = lc;
+    }
+    return smallest;
+  }
   double a = point_size(curve.start_point()), b = point_size(curve.end_point());
   if (a > 0.0 && b > 0.0) return (1.0 - u) * a + u * b;
   return std::fmax(a, b);

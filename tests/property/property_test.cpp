@@ -166,7 +166,9 @@ TEST(RandomModels, GeoTextReproducesTheModel) {
   }
 }
 
-TEST(RandomDomainsFindings, DISABLED_PeriodicOuterLoopWithPointSizes) {
+// A periodic outer loop whose only sizes are point sizes (finding F2): its size is the smallest
+// lc of its control points.
+TEST(RandomDomainsFindings, PeriodicOuterLoopWithPointSizes) {
   RandomModelOptions options;
   options.allow_point_sizes_on_periodic_outer_loop = true;
   for (std::uint64_t seed : kPeriodicOuterLoopSeeds) {
@@ -175,10 +177,9 @@ TEST(RandomDomainsFindings, DISABLED_PeriodicOuterLoopWithPointSizes) {
 }
 
 // Coarse sizes on curved boundaries: with a size much larger than the gap between a curved
-// boundary and a hole, the chords of the boundary discretization cross the other loop. The
-// models are valid; today mesh() fails on some of them (reported to the lead, see
-// docs/robustness.md, "findings"). Enable once the boundary stage refines such chords.
-TEST(RandomDomainsFindings, DISABLED_CoarseSizesOnCurvedBoundaries) {
+// boundary and a hole, the first chords of the boundary discretization cross the other loop;
+// the boundary stage splits such curves until no two segments meet (robustness finding F2).
+TEST(RandomDomainsFindings, CoarseSizesOnCurvedBoundaries) {
   RandomModelOptions coarse;
   coarse.coarse_safe = false;
   coarse.target_min = 10;
