@@ -33,6 +33,28 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return distance(p, a + t * d);
 }
 
+bool box_inside(const BBox& inner, const BBox& outer) {
+  return inner.lo.x >= outer.lo.x && inner.hi.x <= outer.hi.x && inner.lo.y >= outer.lo.y &&
+         inner.hi.y <= outer.hi.y;
+}
+
+// The front near the segment being advanced, gathered from the index once per step: every test
+// of the step (candidates, triangle fits, clearances) then scans these short contiguous lists
+// instead of descending the tree again. A test whose box is not inside the gathered box asks the
+// index itself, so the answers are those of the index in every case.
+struct NearPoint {
+  std::uint32_t id;
+  Vec2 p;
+};
+struct NearSegment {
+  std::uint32_t id, u, v;
+  Vec2 pu, pv;
+  bool meets(const BBox& box) const {
+    return !(std::fmax(pu.x, pv.x) < box.lo.x || std::fmin(pu.x, pv.x) > box.hi.x ||
+             std::fmax(pu.y, pv.y) < box.lo.y || std::fmin(pu.y, pv.y) > box.hi.y);
+  }
+};
+
 class Advancer {
  public:
   Advancer(const std::vector<Vec2>& boundary, const std::vector<std::vector<std::uint32_t>>& loops,
@@ -96,10 +118,10 @@ class Advancer {
     box.add(pb);
     box.add(pq);
     bool ok = true;
-    index_.for_segments(box, [&](std::uint32_t t) {
-      if (!ok || t == s || !front_.alive(t)) return;
-      std::uint32_t u = front_.a(t), v = front_.b(t);
-      Vec2 pu = points_[u], pv = points_[v];
+    for_segments_near(box, [&](const NearSegment& near) {
+      if (!ok || near.id == s) return;
+      std::uint32_t u = near.u, v = near.v;
+      Vec2 pu = near.pu, pv = near.pv;
       // Edge a - q against segment u - v, then edge q - b.
       for (int edge = 0; edge < 2 && ok; ++edge) {
         std::uint32_t e0 = edge == 0 ? a : q, e1 = edge == 0 ? q : b;
@@ -126,9 +148,10 @@ class Advancer {
       }
     });
     if (!ok) return false;
-    index_.for_points(box, [&](std::uint32_t x) {
+    for_points_near(box, [&](const NearPoint& near) {
+      std::uint32_t x = near.id;
       if (!ok || x == a || x == b || x == q) return;
-      Vec2 px = points_[x];
+      Vec2 px = near.p;
       if (orientation(pa, pb, px) != Sign::negative && orientation(pb, pq, px) != Sign::negative &&
           orientation(pq, pa, px) != Sign::negative) {
         ok = false;
@@ -141,15 +164,60 @@ class Advancer {
   bool clear_of_front(std::uint32_t s, Vec2 p, double d) const {
     double point_gap = options_.point_clearance * d, segment_gap = options_.segment_clearance * d;
     bool ok = true;
-    index_.for_points(box_around(p, point_gap), [&](std::uint32_t x) {
-      if (ok && distance(points_[x], p) < point_gap) ok = false;
+    for_points_near(box_around(p, point_gap), [&](const NearPoint& near) {
+      if (ok && distance(near.p, p) < point_gap) ok = false;
     });
     if (!ok) return false;
-    index_.for_segments(box_around(p, segment_gap), [&](std::uint32_t t) {
-      if (!ok || t == s || !front_.alive(t)) return;
-      if (point_segment_distance(p, points_[front_.a(t)], points_[front_.b(t)]) < segment_gap) ok = false;
+    for_segments_near(box_around(p, segment_gap), [&](const NearSegment& near) {
+      if (!ok || near.id == s) return;
+      if (point_segment_distance(p, near.pu, near.pv) < segment_gap) ok = false;
     });
     return ok;
+  }
+
+  // The active points and live segments near the step's ideal point, from the index.
+  void gather_near(const BBox& box) {
+    near_box_ = box;
+    near_points_.clear();
+    near_segments_.clear();
+    index_.for_points(box, [&](std::uint32_t x) {
+      Vec2 px = points_[x];
+      if (box.contains(px)) near_points_.push_back({x, px});
+    });
+    index_.for_segments(box, [&](std::uint32_t t) {
+      if (!front_.alive(t)) return;
+      std::uint32_t u = front_.a(t), v = front_.b(t);
+      NearSegment near{t, u, v, points_[u], points_[v]};
+      if (near.meets(box)) near_segments_.push_back(near);
+    });
+  }
+
+  // f(NearPoint) for every active point in the box, and possibly some more near it.
+  template <class F>
+  void for_points_near(const BBox& box, F&& f) const {
+    if (box_inside(box, near_box_)) {
+      for (const NearPoint& near : near_points_) {
+        if (box.contains(near.p)) f(near);
+      }
+      return;
+    }
+    index_.for_points(box, [&](std::uint32_t x) { f(NearPoint{x, points_[x]}); });
+  }
+
+  // f(NearSegment) for every live segment whose box meets the box, and possibly some more.
+  template <class F>
+  void for_segments_near(const BBox& box, F&& f) const {
+    if (box_inside(box, near_box_)) {
+      for (const NearSegment& near : near_segments_) {
+        if (near.meets(box)) f(near);
+      }
+      return;
+    }
+    index_.for_segments(box, [&](std::uint32_t t) {
+      if (!front_.alive(t)) return;
+      std::uint32_t u = front_.a(t), v = front_.b(t);
+      f(NearSegment{t, u, v, points_[u], points_[v]});
+    });
   }
 
   // Takes segment s: places a point over it or closes it with a front point. False when neither
@@ -181,12 +249,13 @@ class Advancer {
 
     // Front points near the ideal point, on the left of a -> b, by distance to it.
     double radius = 1.25 * std::max(d, length);
+    gather_near(box_around(p, radius));
     candidates_.clear();
-    index_.for_points(box_around(p, radius), [&](std::uint32_t x) {
-      if (x == a || x == b) return;
-      double dist = distance(points_[x], p);
-      if (dist <= radius && orientation(pa, pb, points_[x]) == Sign::positive) candidates_.emplace_back(dist, x);
-    });
+    for (const NearPoint& near : near_points_) {
+      if (near.id == a || near.id == b) continue;
+      double dist = distance(near.p, p);
+      if (dist <= radius && orientation(pa, pb, near.p) == Sign::positive) candidates_.emplace_back(dist, near.id);
+    }
     std::sort(candidates_.begin(), candidates_.end());
 
     // 1. A front point close to the ideal position.
@@ -243,6 +312,9 @@ class Advancer {
   FrontStats stats_;
   std::vector<std::uint8_t> attempts_;
   std::vector<std::pair<double, std::uint32_t>> candidates_;
+  BBox near_box_;  // empty until the first step
+  std::vector<NearPoint> near_points_;
+  std::vector<NearSegment> near_segments_;
 };
 
 }  // namespace

@@ -28,14 +28,14 @@ void QuadIndex::set_root(BBox box) {
 
 QuadIndex::QuadIndex(BBox box, const std::function<double(Vec2)>& size, double cell_factor, int max_depth) {
   set_root(box);
-  build(0, root_centre_, root_half_, 0, size, cell_factor, max_depth);
+  build(0, root_centre_, root_half_, 0, size, cell_factor, std::min(max_depth, kMaxDepth));
 }
 
 QuadIndex::QuadIndex(BBox box, const std::vector<Vec2>& points, int bucket, int max_depth) {
   set_root(box);
   std::vector<std::uint32_t> ids(points.size());
   for (std::uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
-  build_buckets(0, root_centre_, root_half_, 0, points, ids, 0, ids.size(), bucket, max_depth);
+  build_buckets(0, root_centre_, root_half_, 0, points, ids, 0, ids.size(), bucket, std::min(max_depth, kMaxDepth));
 }
 
 void QuadIndex::build_buckets(std::uint32_t node, Vec2 centre, double half, int depth,
@@ -145,7 +145,7 @@ void QuadIndex::insert_segment(std::uint32_t id, Vec2 a, Vec2 b) {
   ensure(segment_leaf_, id);
   FRONTMESH_ASSERT(segment_leaf_[id] == kNone);
   Vec2 mid = 0.5 * (a + b);
-  std::uint32_t path[64];
+  std::uint32_t path[kMaxDepth + 1];
   int length = 0;
   std::uint32_t leaf = locate(mid, path, &length);
   float reach = static_cast<float>(0.5 * std::max(std::fabs(b.x - a.x), std::fabs(b.y - a.y)) * 1.0001 + 1e-300);

@@ -23,6 +23,7 @@ namespace frontmesh {
 
 class QuadIndex {
  public:
+  static constexpr int kMaxDepth = 40;  // deeper requests are cut to this
   // size(p) may return NaN or a non-positive value where the size is undefined (outside the
   // domain): such samples are ignored.
   QuadIndex(BBox box, const std::function<double(Vec2)>& size, double cell_factor = 2.0, int max_depth = 22);
@@ -43,7 +44,7 @@ class QuadIndex {
   // Calls f(id) for every point that may lie in the box (a superset: whole leaves).
   template <class F>
   void for_points(const BBox& box, F&& f) const {
-    visit(0, root_centre_, root_half_, box, false, [&](std::uint32_t node) {
+    visit(box, false, [&](std::uint32_t node) {
       for (std::uint32_t id = nodes_[node].point_head; id != kNone; id = point_next_[id]) f(id);
     });
   }
@@ -51,7 +52,7 @@ class QuadIndex {
   // Calls f(id) for every segment whose box may meet the query box (a superset).
   template <class F>
   void for_segments(const BBox& box, F&& f) const {
-    visit(0, root_centre_, root_half_, box, true, [&](std::uint32_t node) {
+    visit(box, true, [&](std::uint32_t node) {
       for (std::uint32_t id = nodes_[node].segment_head; id != kNone; id = segment_next_[id]) f(id);
     });
   }
@@ -72,24 +73,33 @@ class QuadIndex {
   // The leaf holding p, with the path of nodes from the root (for reach updates).
   std::uint32_t locate(Vec2 p, std::uint32_t* path, int* path_length) const;
 
+  // Calls leaf(node) for every leaf whose box (grown by its reach for segment queries) meets the
+  // box, depth first, SW SE NW NE. Iterative: an explicit stack of pending nodes (at most three
+  // siblings per level wait), no recursion.
   template <class Leaf>
-  void visit(std::uint32_t node, Vec2 centre, double half, const BBox& box, bool segments, Leaf&& leaf) const {
-    const Node& n = nodes_[node];
-    double grow = segments ? static_cast<double>(n.reach) : 0.0;
-    double h = half + grow;
-    if (box.lo.x > centre.x + h || box.hi.x < centre.x - h || box.lo.y > centre.y + h ||
-        box.hi.y < centre.y - h) {
-      return;
+  void visit(const BBox& box, bool segments, Leaf&& leaf) const {
+    struct Pending {
+      double x, y, half;
+      std::uint32_t node;
+    };
+    Pending stack[3 * kMaxDepth + 1];
+    int top = 0;
+    stack[top++] = {root_centre_.x, root_centre_.y, root_half_, 0};
+    while (top > 0) {
+      Pending at = stack[--top];
+      const Node& n = nodes_[at.node];
+      double h = at.half + (segments ? static_cast<double>(n.reach) : 0.0);
+      if (box.lo.x > at.x + h || box.hi.x < at.x - h || box.lo.y > at.y + h || box.hi.y < at.y - h) continue;
+      if (n.child == kNone) {
+        leaf(at.node);
+        continue;
+      }
+      double q = 0.5 * at.half;
+      stack[top++] = {at.x + q, at.y + q, q, n.child + 3};
+      stack[top++] = {at.x - q, at.y + q, q, n.child + 2};
+      stack[top++] = {at.x + q, at.y - q, q, n.child + 1};
+      stack[top++] = {at.x - q, at.y - q, q, n.child + 0};
     }
-    if (n.child == kNone) {
-      leaf(node);
-      return;
-    }
-    double q = 0.5 * half;
-    visit(n.child + 0, {centre.x - q, centre.y - q}, q, box, segments, leaf);
-    visit(n.child + 1, {centre.x + q, centre.y - q}, q, box, segments, leaf);
-    visit(n.child + 2, {centre.x - q, centre.y + q}, q, box, segments, leaf);
-    visit(n.child + 3, {centre.x + q, centre.y + q}, q, box, segments, leaf);
   }
 
   std::vector<Node> nodes_;
