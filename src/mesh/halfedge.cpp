@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "frontmesh/predicates.h"
+#include "mesh/edge_order.h"
 
 namespace frontmesh {
 
@@ -16,22 +17,28 @@ HalfEdgeMesh::HalfEdgeMesh(std::vector<Vec2> points, const std::vector<std::arra
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     for (int k = 0; k < 3; ++k) origin_[3 * t + k] = triangles[t][k];
   }
-  // Pair half-edges by sorting them on their undirected key.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(origin_.size());
-  for (std::uint32_t e = 0; e < origin_.size(); ++e) {
-    std::uint32_t a = origin_[e], b = origin_[next(e)];
-    keys[e] = {(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), e};
-  }
-  std::sort(keys.begin(), keys.end());
-  for (std::size_t i = 0; i < keys.size();) {
+  // Pair half-edges: grouped by their undirected key, twins are adjacent.
+  std::size_t vertex_count = points_.size();
+  for (std::uint32_t v : origin_) vertex_count = std::max<std::size_t>(vertex_count, v + std::size_t{1});
+  auto ends = [this](std::size_t e) {
+    return std::pair<std::uint32_t, std::uint32_t>{origin_[e], origin_[next(static_cast<std::uint32_t>(e))]};
+  };
+  std::vector<std::uint32_t> order = detail::order_edges_by_key(origin_.size(), vertex_count, ends);
+  auto same_edge = [&](std::uint32_t x, std::uint32_t y) {
+    auto [xa, xb] = ends(x);
+    auto [ya, yb] = ends(y);
+    return std::min(xa, xb) == std::min(ya, yb) && std::max(xa, xb) == std::max(ya, yb);
+  };
+  for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i + 1;
-    while (j < keys.size() && keys[j].first == keys[i].first) ++j;
+    while (j < order.size() && same_edge(order[i], order[j])) ++j;
     if (j - i > 2) {
-      throw InternalError(fmt::format("triangulation edge ({}, {}) is in {} triangles", keys[i].first >> 32,
-                                      keys[i].first & 0xffffffffu, j - i));
+      auto [a, b] = ends(order[i]);
+      throw InternalError(fmt::format("triangulation edge ({}, {}) is in {} triangles", std::min(a, b),
+                                      std::max(a, b), j - i));
     }
     if (j - i == 2) {
-      std::uint32_t e = keys[i].second, f = keys[i + 1].second;
+      std::uint32_t e = order[i], f = order[i + 1];
       if (origin_[e] == origin_[f]) {
         throw InternalError(fmt::format("triangulation edge ({}, {}) is used twice in the same direction",
                                         origin_[e], origin_[next(e)]));
@@ -124,12 +131,23 @@ std::size_t HalfEdgeMesh::make_delaunay() {
 }
 
 std::size_t HalfEdgeMesh::make_delaunay_around(const std::vector<std::uint32_t>& vertices) {
+  // Each edge once: neighbouring stars share their spokes and rims. An edge is marked on its
+  // smaller half-edge.
+  std::vector<std::uint8_t> queued(origin_.size(), 0);
   std::vector<std::uint32_t> stack;
+  stack.reserve(6 * vertices.size());
+  auto push = [&](std::uint32_t e) {
+    std::uint32_t f = twin_[e];
+    if (f == kNone) return;
+    std::uint32_t key = std::min(e, f);
+    if (queued[key]) return;
+    queued[key] = 1;
+    stack.push_back(e);
+  };
   for (std::uint32_t v : vertices) {
     for_outgoing(v, [&](std::uint32_t e) {
-      if (twin_[e] != kNone) stack.push_back(e);
-      std::uint32_t rim = next(e);
-      if (twin_[rim] != kNone) stack.push_back(rim);
+      push(e);
+      push(next(e));
     });
   }
   return lawson(stack);

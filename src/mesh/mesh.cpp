@@ -3,32 +3,33 @@
 
 #include <algorithm>
 
+#include "mesh/edge_order.h"
+
 namespace frontmesh {
 
 void Mesh::compute_neighbours() {
-  // Sort the 3M directed edges by their undirected key; twins end up adjacent.
-  struct EdgeRef {
-    std::uint64_t key;
-    std::uint32_t triangle;
-    std::uint8_t corner;  // the corner opposite to the edge
-  };
-  std::vector<EdgeRef> refs;
-  refs.reserve(triangles.size() * 3);
-  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
-    for (std::uint8_t k = 0; k < 3; ++k) {
-      std::uint32_t a = triangles[t][(k + 1) % 3], b = triangles[t][(k + 2) % 3];
-      std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-      refs.push_back({key, t, k});
-    }
+  // The 3T directed edges grouped by their undirected key; twins end up adjacent. Edge 3 t + k is
+  // the one opposite to corner k of triangle t.
+  std::size_t vertex_count = points.size();
+  for (const auto& t : triangles) {
+    for (std::uint32_t v : t) vertex_count = std::max<std::size_t>(vertex_count, v + std::size_t{1});
   }
-  std::sort(refs.begin(), refs.end(), [](const EdgeRef& p, const EdgeRef& q) {
-    return p.key != q.key ? p.key < q.key : p.triangle < q.triangle;
-  });
+  auto ends = [this](std::size_t e) {
+    const auto& t = triangles[e / 3];
+    std::size_t k = e % 3;
+    return std::pair<std::uint32_t, std::uint32_t>{t[(k + 1) % 3], t[(k + 2) % 3]};
+  };
+  std::vector<std::uint32_t> order = detail::order_edges_by_key(3 * triangles.size(), vertex_count, ends);
+  auto key = [&](std::uint32_t e) {
+    auto [a, b] = ends(e);
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+  };
   neighbours.assign(triangles.size(), {kNone, kNone, kNone});
-  for (std::size_t i = 0; i + 1 < refs.size(); ++i) {
-    if (refs[i].key == refs[i + 1].key) {
-      neighbours[refs[i].triangle][refs[i].corner] = refs[i + 1].triangle;
-      neighbours[refs[i + 1].triangle][refs[i + 1].corner] = refs[i].triangle;
+  for (std::size_t i = 0; i + 1 < order.size(); ++i) {
+    std::uint32_t e = order[i], f = order[i + 1];
+    if (key(e) == key(f)) {
+      neighbours[e / 3][e % 3] = f / 3;
+      neighbours[f / 3][f % 3] = e / 3;
       ++i;
     }
   }
