@@ -33,6 +33,9 @@ struct SmoothOptions {
   int optimisation_passes = 4;
   // Gradient ascent of each star's mean alpha (after the sweeps, before the worst-case passes).
   int ascent_passes = 6;
+  // An ascent move shorter than this x the vertex's shortest edge does not make its neighbours
+  // active for the next pass.
+  double settle_distance = 0.01;
   double optimisation_threshold = 0.85;
   const RunMonitor* monitor = nullptr;  // polled per vertex (--time-limit)
 };

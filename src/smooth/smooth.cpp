@@ -30,12 +30,14 @@ struct Star {
   std::array<Vec2, kCapacity> b, c;
   int size = 0;
   double shortest = INFINITY;  // shortest edge from the vertex
+  double mean_square = 0.0;    // mean squared length of the edges from the vertex
 
   bool gather(const HalfEdgeMesh& mesh, std::uint32_t v) {
     size = 0;
     bool fits = true;
     Vec2 p = mesh.point(v);
     shortest = INFINITY;
+    mean_square = 0.0;
     mesh.for_outgoing(v, [&](std::uint32_t e) {
       if (size == kCapacity) {
         fits = false;
@@ -44,8 +46,10 @@ struct Star {
       b[size] = mesh.point(mesh.target(e));
       c[size] = mesh.point(mesh.origin(HalfEdgeMesh::prev(e)));
       shortest = std::min(shortest, distance(p, b[size]));
+      mean_square += norm2(p - b[size]);
       ++size;
     });
+    if (size > 0) mean_square /= size;
     return fits && size > 0;
   }
 
@@ -96,6 +100,11 @@ struct Star {
 
 // Gradient ascent of the star's mean alpha, with backtracking; the star's worst alpha may not
 // fall below `floor`. Returns the new position (p itself if nothing improved).
+//
+// The first trial step is the Newton step of a regular star: with the vertex moved by delta from
+// the centre of a regular hexagon of spoke L the mean alpha is 1 - (2/3) (delta / L)^2, so the
+// gradient is (4/3) delta / L^2 and delta = 0.75 L^2 |g|. It is capped at 0.2 of the shortest
+// spoke; backtracking halves it when it does not improve.
 Vec2 ascend(const Star& star, Vec2 p, int iterations, double floor) {
   double f, w;
   Vec2 g;
@@ -104,7 +113,7 @@ Vec2 ascend(const Star& star, Vec2 p, int iterations, double floor) {
     double gn = norm(g);
     // First-order gain of a step of 0.2 of the shortest edge below 1e-5 in alpha: done.
     if (!(gn * 0.2 * star.shortest > 1e-5)) break;
-    double t = 0.2 * star.shortest / gn;
+    double t = std::min(0.2 * star.shortest / gn, 0.75 * star.mean_square);
     bool improved = false;
     for (int back = 0; back < 6; ++back, t *= 0.5) {
       Vec2 q = p + t * g;
@@ -270,6 +279,7 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   all_interior();
   for (int pass = 0; pass < options.ascent_passes && !active.empty(); ++pass) {
     moved.clear();
+    std::size_t ascended = 0;
     for (std::uint32_t v : active) {
       if (options.monitor) options.monitor->poll("smoothing (sweeps and passes done)", passes_done);
       if (!star.gather(mesh, v)) continue;
@@ -278,10 +288,13 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
       Vec2 q = ascend(star, p, 4, floor);
       if (!(q == p)) {
         mesh.move(v, q);
-        moved.push_back(v);
+        // A move shorter than the settle distance changes the neighbours' optimum too little to
+        // revisit them (nor to test flips around it).
+        if (distance(p, q) > options.settle_distance * star.shortest) moved.push_back(v);
+        ++ascended;
       }
     }
-    stats.ascended += moved.size();
+    stats.ascended += ascended;
     ++passes_done;
     flip_around_moved();
     queue_neighbourhood_of_moved();

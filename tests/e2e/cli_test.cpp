@@ -154,7 +154,7 @@ TEST(CliProgress, OnlyOnATerminalAndOnlyForLongRuns) {
   // the summary; -q: nothing.
   if (!fs::exists("/usr/bin/script")) GTEST_SKIP() << "util-linux script is not installed";
   std::string command = testing::cli_path() + " " + testing::shared_case("naca0012_f5.geo") +
-                        " --size-factor 0.15 -o " + dir + "/b.msh";
+                        " --size-factor 0.08 -o " + dir + "/b.msh";
   auto tty = testing::run("/usr/bin/script", {"-qec", command, "/dev/null"});
   ASSERT_EQ(tty.exit_code, 0) << tty.out << tty.err;
   // (The run takes a few seconds under the sanitizers; which stages last past the first second
