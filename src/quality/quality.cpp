@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
+
+#include "mesh/edge_order.h"
 
 namespace frontmesh {
 
@@ -79,21 +83,29 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size) {
   } else {
     q.alpha_min = q.beta_min = q.angle_min = 0;
   }
-  // Unique undirected edges of the triangles (or the line elements of a 1D mesh).
-  std::vector<std::uint64_t> keys;
+  // Unique undirected edges of the triangles (or the line elements of a 1D mesh), in increasing
+  // order of their key (min, max): grouped in linear time, one of each group kept.
   auto key = [](std::uint32_t u, std::uint32_t v) {
     return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
   };
-  if (!mesh.triangles.empty()) {
-    keys.reserve(mesh.triangles.size() * 3);
-    for (const auto& tri : mesh.triangles) {
-      for (int k = 0; k < 3; ++k) keys.push_back(key(tri[k], tri[(k + 1) % 3]));
-    }
-  } else {
-    for (const auto& e : mesh.edges) keys.push_back(key(e[0], e[1]));
+  auto ends = [&mesh](std::size_t e) {
+    if (mesh.triangles.empty()) return std::pair<std::uint32_t, std::uint32_t>{mesh.edges[e][0], mesh.edges[e][1]};
+    const auto& t = mesh.triangles[e / 3];
+    return std::pair<std::uint32_t, std::uint32_t>{t[e % 3], t[(e + 1) % 3]};
+  };
+  std::size_t count = mesh.triangles.empty() ? mesh.edges.size() : 3 * mesh.triangles.size();
+  std::size_t vertex_count = mesh.points.size();
+  for (std::size_t e = 0; e < count; ++e) {
+    auto [u, v] = ends(e);
+    vertex_count = std::max<std::size_t>(vertex_count, std::max(u, v) + std::size_t{1});
   }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<std::uint64_t> keys;
+  keys.reserve(count / 2 + 1);
+  for (std::uint32_t e : detail::order_edges_by_key(count, vertex_count, ends)) {
+    auto [u, v] = ends(e);
+    std::uint64_t k = key(u, v);
+    if (keys.empty() || keys.back() != k) keys.push_back(k);
+  }
   q.edges = keys.size();
   if (size && !keys.empty()) {
     q.has_conformity = true;
