@@ -12,6 +12,7 @@
 // conservative.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -65,16 +66,18 @@ class QuadIndex {
     float reach = 0.0f;  // largest segment half-extent in the subtree
   };
 
+  // The sizes at a cell's centre, corners and edge midpoints; -inf: not evaluated yet.
+  using Samples = std::array<std::array<double, 3>, 3>;
   void build(std::uint32_t node, Vec2 centre, double half, int depth, const std::function<double(Vec2)>& size,
-             double cell_factor, int max_depth);
+             double cell_factor, int max_depth, Samples samples);
   void build_buckets(std::uint32_t node, Vec2 centre, double half, int depth, const std::vector<Vec2>& points,
                      std::vector<std::uint32_t>& ids, std::size_t begin, std::size_t end, int bucket, int max_depth);
   void set_root(BBox box);
   // The leaf holding p, with the path of nodes from the root (for reach updates).
   std::uint32_t locate(Vec2 p, std::uint32_t* path, int* path_length) const;
 
-  // Calls leaf(node) for every leaf whose box (grown by its reach for segment queries) meets the
-  // box, depth first, SW SE NW NE. Iterative: an explicit stack of pending nodes (at most three
+  // Calls leaf(node) for the leaves whose box (grown by its reach for segment queries) meets the
+  // box, depth first, SW SE NW NE, within the deepest node that holds all of them. Iterative: an explicit stack of pending nodes (at most three
   // siblings per level wait), no recursion.
   template <class Leaf>
   void visit(const BBox& box, bool segments, Leaf&& leaf) const {
@@ -82,9 +85,24 @@ class QuadIndex {
       double x, y, half;
       std::uint32_t node;
     };
+    // First the deepest node known to hold every item that can meet the box: from the root,
+    // while the box grown by the node's reach lies within one child (an item outside that child
+    // has its midpoint outside the grown box, so it cannot reach the box), go down to it.
+    Pending start{root_centre_.x, root_centre_.y, root_half_, 0};
+    for (;;) {
+      const Node& n = nodes_[start.node];
+      if (n.child == kNone) break;
+      double grow = segments ? static_cast<double>(n.reach) : 0.0;
+      int east = box.lo.x - grow >= start.x ? 1 : (box.hi.x + grow < start.x ? 0 : -1);
+      int north = box.lo.y - grow >= start.y ? 1 : (box.hi.y + grow < start.y ? 0 : -1);
+      if (east < 0 || north < 0) break;
+      double q = 0.5 * start.half;
+      start = {start.x + (east ? q : -q), start.y + (north ? q : -q), q,
+               n.child + static_cast<std::uint32_t>(east + 2 * north)};
+    }
     Pending stack[3 * kMaxDepth + 1];
     int top = 0;
-    stack[top++] = {root_centre_.x, root_centre_.y, root_half_, 0};
+    stack[top++] = start;
     while (top > 0) {
       Pending at = stack[--top];
       const Node& n = nodes_[at.node];
