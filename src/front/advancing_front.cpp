@@ -287,9 +287,14 @@ class Advancer {
   bool close_with(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint32_t x) {
     ++stats_.closed_with_existing;
     front_.remove(s);
-    front_.add_or_cancel(a, x);
-    front_.add_or_cancel(x, b);
+    fresh(front_.add_or_cancel(a, x));
+    fresh(front_.add_or_cancel(x, b));
     return true;
+  }
+
+  // A new segment (its id may have been a removed one's) has had no attempts yet.
+  void fresh(std::uint32_t s) {
+    if (s != kNone && s < attempts_.size()) attempts_[s] = 0;
   }
 
   bool place(std::uint32_t s, std::uint32_t a, std::uint32_t b, Vec2 p) {
@@ -299,8 +304,8 @@ class Advancer {
     front_.point_added(x);
     ++stats_.points_added;
     front_.remove(s);
-    front_.add_or_cancel(a, x);
-    front_.add_or_cancel(x, b);
+    fresh(front_.add_or_cancel(a, x));
+    fresh(front_.add_or_cancel(x, b));
     return true;
   }
 

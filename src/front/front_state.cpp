@@ -62,13 +62,23 @@ std::uint32_t FrontState::find(std::uint32_t a, std::uint32_t b) const {
 }
 
 std::uint32_t FrontState::add(std::uint32_t a, std::uint32_t b) {
-  std::uint32_t s = static_cast<std::uint32_t>(a_.size());
-  a_.push_back(a);
-  b_.push_back(b);
-  alive_.push_back(1);
-  out_next_.push_back(kNone);
-  in_next_.push_back(kNone);
-  bag_slot_.push_back(kNone);
+  std::uint32_t s;
+  if (!free_.empty()) {
+    s = free_.back();
+    free_.pop_back();
+    a_[s] = a;
+    b_[s] = b;
+    alive_[s] = 1;
+    out_next_[s] = in_next_[s] = bag_slot_[s] = kNone;
+  } else {
+    s = static_cast<std::uint32_t>(a_.size());
+    a_.push_back(a);
+    b_.push_back(b);
+    alive_.push_back(1);
+    out_next_.push_back(kNone);
+    in_next_.push_back(kNone);
+    bag_slot_.push_back(kNone);
+  }
   link(s);
   ++live_;
   enqueue(s, distance(points_[a], points_[b]));
@@ -104,6 +114,10 @@ void FrontState::remove(std::uint32_t s) {
       break;
     case Strategy::fifo: break;  // skipped lazily
   }
+  // The id is taken again by a later segment, so the per-segment arrays stay as long as the
+  // front, not as the number of segments ever made. (Not with fifo, whose queue may still hold
+  // the dead id.)
+  if (strategy_ != Strategy::fifo) free_.push_back(s);
 }
 
 void FrontState::enqueue(std::uint32_t s, double key) {

@@ -60,6 +60,7 @@ class FrontState {
   std::uint32_t b(std::uint32_t s) const { return b_[s]; }
   std::size_t live_count() const { return live_; }
   std::uint32_t degree(std::uint32_t p) const { return p < degree_.size() ? degree_[p] : 0; }
+  // Ids are below this. A removed segment's id is given to a later one (except with fifo).
   std::size_t segment_capacity() const { return a_.size(); }
 
   // Every live segment's id, in increasing order (for the end of stage 2 and tests).
@@ -82,6 +83,7 @@ class FrontState {
   std::vector<std::uint32_t> out_next_, in_next_;    // per segment
   std::vector<std::uint32_t> out_head_, in_head_;    // per point
   std::vector<std::uint32_t> degree_;                // live segments touching each point
+  std::vector<std::uint32_t> free_;                  // ids of removed segments, reused last first
   std::size_t live_ = 0;
 
   SegmentHeap heap_;                     // Strategy::heap
