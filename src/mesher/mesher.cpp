@@ -350,6 +350,10 @@ MeshResult mesh(const Model& model, const Options& options) {
       if (e) std::rethrow_exception(e);
     }
   }
+  std::size_t interior_nodes = 0;
+  for (const SurfaceResult& part : parts) interior_nodes += part.points.size() - part.boundary_count;
+  out.points.reserve(out.points.size() + interior_nodes);
+  out.node_entity.reserve(out.node_entity.size() + interior_nodes);
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
     SurfaceResult& part = parts[i];
     std::vector<std::uint32_t>& global = part.global;
@@ -358,12 +362,17 @@ MeshResult mesh(const Model& model, const Options& options) {
       out.points.push_back(part.points[v]);
       out.node_entity.push_back({2, surfaces[i].id, 0.0});
     }
+    std::vector<Vec2>().swap(part.points);  // each part is released once merged: a lower peak
     // Smoothing may not move boundary nodes, so the shared nodes agree between surfaces.
-    out.triangles.reserve(out.triangles.size() + part.triangles.size());
-    for (const Triangle& t : part.triangles) {
-      out.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});
-      out.triangle_surface.push_back(surfaces[i].id);
+    for (Triangle& t : part.triangles) t = {global[t[0]], global[t[1]], global[t[2]]};
+    if (out.triangles.empty()) {
+      out.triangles = std::move(part.triangles);
+    } else {
+      out.triangles.insert(out.triangles.end(), part.triangles.begin(), part.triangles.end());
     }
+    std::vector<Triangle>().swap(part.triangles);
+    std::vector<std::uint32_t>().swap(global);
+    out.triangle_surface.resize(out.triangles.size(), surfaces[i].id);
     result.stats.seconds_front += part.seconds_front;
     result.stats.seconds_triangulate += part.seconds_triangulate;
     result.stats.seconds_smooth += part.seconds_smooth;
