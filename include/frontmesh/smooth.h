@@ -30,7 +30,7 @@ struct SmoothOptions {
   bool delaunay_flips = true; // restore the Delaunay property after each sweep
   // Then, for vertices whose star's worst alpha is below the threshold, move to the position
   // that maximises it (compass search), for up to this many passes.
-  int optimisation_passes = 4;
+  int optimisation_passes = 8;
   // Gradient ascent of each star's mean alpha (after the sweeps, before the worst-case passes).
   int ascent_passes = 6;
   // An ascent move shorter than this x the vertex's shortest edge does not make its neighbours
