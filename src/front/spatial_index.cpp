@@ -28,7 +28,9 @@ void QuadIndex::set_root(BBox box) {
 
 QuadIndex::QuadIndex(BBox box, const std::function<double(Vec2)>& size, double cell_factor, int max_depth) {
   set_root(box);
-  build(0, root_centre_, root_half_, 0, size, cell_factor, std::min(max_depth, kMaxDepth));
+  Samples unknown;
+  for (auto& row : unknown) row.fill(-INFINITY);
+  build(0, root_centre_, root_half_, 0, size, cell_factor, std::min(max_depth, kMaxDepth), unknown);
 }
 
 QuadIndex::QuadIndex(BBox box, const std::vector<Vec2>& points, int bucket, int max_depth) {
@@ -71,16 +73,22 @@ void QuadIndex::build_buckets(std::uint32_t node, Vec2 centre, double half, int 
   }
 }
 
-void QuadIndex::build(std::uint32_t node, Vec2 centre, double half, int depth,
-                      const std::function<double(Vec2)>& size, double cell_factor, int max_depth) {
-  depth_ = std::max(depth_, depth);
+void QuadIndex::build(std::uint32_t node, Vec2 centre, double half, int depth, const std::function<double(Vec2)>& size,
+                      double cell_factor, int max_depth, Samples samples) {
+  // samples[i + 1][j + 1] is the size at centre + (i, j) half for i, j in {-1, 0, 1}, or -inf
+  // where it is not known yet. A parent passes each child the four it has (the corner on the
+  // parent's corner, the two on the parent's edge midpoints, the one on its centre), so a cell
+  // costs five evaluations instead of nine. The tree's shape decides only how fast the queries
+  // run, never their answers.
   double smallest = INFINITY;
-  for (int i = -1; i <= 1; ++i) {
-    for (int j = -1; j <= 1; ++j) {
-      double h = size({centre.x + i * half, centre.y + j * half});
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double& h = samples[i][j];
+      if (std::isinf(h) && h < 0) h = size({centre.x + (i - 1) * half, centre.y + (j - 1) * half});
       if (h > 0.0 && std::isfinite(h)) smallest = std::min(smallest, h);
     }
   }
+  depth_ = std::max(depth_, depth);
   if (depth >= max_depth || !(2.0 * half > cell_factor * smallest)) {
     ++leaf_count_;
     return;
@@ -89,10 +97,20 @@ void QuadIndex::build(std::uint32_t node, Vec2 centre, double half, int depth,
   nodes_[node].child = first;
   nodes_.resize(nodes_.size() + 4);
   double q = 0.5 * half;
-  build(first + 0, {centre.x - q, centre.y - q}, q, depth + 1, size, cell_factor, max_depth);
-  build(first + 1, {centre.x + q, centre.y - q}, q, depth + 1, size, cell_factor, max_depth);
-  build(first + 2, {centre.x - q, centre.y + q}, q, depth + 1, size, cell_factor, max_depth);
-  build(first + 3, {centre.x + q, centre.y + q}, q, depth + 1, size, cell_factor, max_depth);
+  for (int k = 0; k < 4; ++k) {
+    int ex = (k & 1) ? 1 : -1, ey = (k & 2) ? 1 : -1;
+    // The child's sample (i, j) lies at centre + ((ex + i) / 2, (ey + j) / 2) half: on the
+    // parent's grid when both sums are even.
+    Samples child;
+    for (int i = -1; i <= 1; ++i) {
+      for (int j = -1; j <= 1; ++j) {
+        bool known = (ex + i) % 2 == 0 && (ey + j) % 2 == 0;
+        child[i + 1][j + 1] = known ? samples[(ex + i) / 2 + 1][(ey + j) / 2 + 1] : -INFINITY;
+      }
+    }
+    build(first + static_cast<std::uint32_t>(k), {centre.x + ex * q, centre.y + ey * q}, q, depth + 1, size,
+          cell_factor, max_depth, child);
+  }
 }
 
 std::uint32_t QuadIndex::locate(Vec2 p, std::uint32_t* path, int* path_length) const {
