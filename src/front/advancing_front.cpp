@@ -268,7 +268,9 @@ class Advancer {
     // (across a jump of rho) keeps the larger distance, so no row of fine points is left there.
     double at_p = size_.at_or_nan(p);
     double clearance = std::isfinite(at_p) ? std::max(d, options_.size_clearance * at_p) : d;
-    if (clear_of_front(s, p, clearance) && triangle_fits(s, a, b, kNone, p)) return place(s, a, b, p);
+    if (clear_of_front(s, p, clearance) && triangle_fits(s, a, b, kNone, p)) {
+      return place(s, a, b, p, !std::isnan(at_p));
+    }
     // 3. Any front point forming a fitting triangle, nearest first.
     for (auto [dist, x] : candidates_) {
       if (dist <= options_.snap_radius * d) continue;
@@ -279,7 +281,7 @@ class Advancer {
       double h = f * std::sqrt(d * d - 0.25 * length * length);
       Vec2 q = mid + normal * h;
       double dq = std::max(std::hypot(h, 0.5 * length), length * 0.5);
-      if (clear_of_front(s, q, dq) && triangle_fits(s, a, b, kNone, q)) return place(s, a, b, q);
+      if (clear_of_front(s, q, dq) && triangle_fits(s, a, b, kNone, q)) return place(s, a, b, q, false);
     }
     return false;
   }
@@ -297,8 +299,10 @@ class Advancer {
     if (s != kNone && s < attempts_.size()) attempts_[s] = 0;
   }
 
-  bool place(std::uint32_t s, std::uint32_t a, std::uint32_t b, Vec2 p) {
-    (void)size_(p);  // inside the domain the size must be valid: this throws otherwise
+  // size_known: the size at p was evaluated without error already (SizeField::at_or_nan gave a
+  // number there, so operator() would give the same and not throw).
+  bool place(std::uint32_t s, std::uint32_t a, std::uint32_t b, Vec2 p, bool size_known) {
+    if (!size_known) (void)size_(p);  // inside the domain the size must be valid: this throws otherwise
     std::uint32_t x = static_cast<std::uint32_t>(points_.size());
     points_.push_back(p);
     front_.point_added(x);
