@@ -66,15 +66,36 @@ Json counts(const Mesh& mesh, const MeshStats& stats) {
     if (e.dim == 2) surfaces[e.tag];
   }
   std::vector<double> alphas = triangle_alphas(mesh);
-  std::vector<std::pair<int, std::uint32_t>> corners;  // (surface, node), made unique below
-  corners.reserve(3 * mesh.triangles.size());
+  // The triangles come in runs of one surface (the mesher writes each surface's in one run).
+  // When every surface has a single run, a node's distinct surfaces are counted with a stamp per
+  // node (the run it was last counted in); otherwise by sorting the (surface, node) pairs.
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // [begin, end) of each run
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    int s = mesh.triangle_surface[t];
+    if (runs.empty() || mesh.triangle_surface[t] != mesh.triangle_surface[t - 1]) runs.push_back({t, t});
+    runs.back().second = t + 1;
+  }
+  std::map<int, std::size_t> runs_per_surface;
+  for (const auto& run : runs) ++runs_per_surface[mesh.triangle_surface[run.first]];
+  bool single_runs = std::all_of(runs_per_surface.begin(), runs_per_surface.end(),
+                                 [](const auto& entry) { return entry.second == 1; });
+  std::vector<std::uint32_t> stamp(single_runs ? mesh.points.size() : 0, kNone);
+  std::vector<std::pair<int, std::uint32_t>> corners;  // (surface, node), when not single runs
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    int s = mesh.triangle_surface[runs[r].first];
     Surface& info = surfaces[s];
-    ++info.triangles;
-    info.alpha_min = std::min(info.alpha_min, alphas[t]);
-    info.alpha_sum += alphas[t];
-    for (std::uint32_t v : mesh.triangles[t]) corners.emplace_back(s, v);
+    for (std::size_t t = runs[r].first; t < runs[r].second; ++t) {
+      ++info.triangles;
+      info.alpha_min = std::min(info.alpha_min, alphas[t]);
+      info.alpha_sum += alphas[t];
+      for (std::uint32_t v : mesh.triangles[t]) {
+        if (!single_runs) {
+          corners.emplace_back(s, v);
+        } else if (stamp[v] != r) {
+          stamp[v] = static_cast<std::uint32_t>(r);
+          ++info.nodes;
+        }
+      }
+    }
   }
   std::sort(corners.begin(), corners.end());
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
