@@ -2,7 +2,7 @@
 """frontmesh against its peers, in one run, on the same inputs.
 
     bench/compare.py [--sizes 1e4,1e5,1e6] [--gmsh-max 1e6] [--frontmesh build/release/frontmesh]
-                     [--cgal build/release/bench/cgal_points] [--func f5] [--threads 1]
+                     [--cgal build/release/bench/cgal_points] [--func f5] [--threads 1] [--repeat 1]
 
 For each target size N (triangles), the NACA0012 case with the paper's size function scaled so the
 mesh has about N triangles (examples/make_naca0012.py --scale s, s = sqrt(980 / N) for f5) is
@@ -34,8 +34,13 @@ ROOT = os.path.dirname(HERE)
 BASE_TRIANGLES = {"f5": 980.0, "f6": 1980.0}
 
 
-def timed(command, cwd=None):
-    """Runs command under /usr/bin/time -v; returns (seconds, peak RSS bytes, stderr)."""
+def timed(command, cwd=None, repeat=1):
+    """Runs command under /usr/bin/time -v `repeat` times; returns the fastest run's (seconds,
+    peak RSS bytes, stderr)."""
+    return min(timed_once(command, cwd) for _ in range(repeat))
+
+
+def timed_once(command, cwd=None):
     full = ["/usr/bin/time", "-v"] + command
     r = subprocess.run(full, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if r.returncode != 0:
@@ -66,6 +71,8 @@ def main():
     ap.add_argument("--cgal", default=os.path.join(ROOT, "build/release/bench/cgal_points"))
     ap.add_argument("--func", default="f5", choices=sorted(BASE_TRIANGLES))
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="run every timed tool this many times and keep its fastest run (the machine is shared)")
     args = ap.parse_args()
     sizes = [float(s) for s in args.sizes.split(",")]
     rows = []
@@ -79,9 +86,14 @@ def main():
             command = [args.frontmesh, geo, "-q", "-o", msh, "--binary", "--report", report]
             if args.threads != 1:
                 command += ["--threads", str(args.threads)]
-            seconds, rss, _ = timed(command)
-            with open(report) as fh:
-                rep = json.load(fh)
+            best = None
+            for _ in range(args.repeat):  # the fastest run, with its own report
+                seconds, rss, _ = timed(command)
+                with open(report) as fh:
+                    run = (seconds, rss, json.load(fh))
+                if best is None or run[0] < best[0]:
+                    best = run
+            seconds, rss, rep = best
             tri = rep["counts"]["triangles"]
             stages = rep.get("timings_seconds", {})
             row = {"N": n, "tri": tri, "fm_s": seconds, "fm_bpt": rss / tri,
@@ -90,14 +102,15 @@ def main():
             # CGAL on the same final points.
             if os.path.exists(args.cgal):
                 subprocess.run([args.frontmesh, geo, "-q", "-o", node], check=True)
-                out = subprocess.run([args.cgal, node, "3"], check=True, capture_output=True, text=True).stdout.split()
+                out = subprocess.run([args.cgal, node, str(max(3, args.repeat))], check=True, capture_output=True,
+                                     text=True).stdout.split()
                 row["cgal_s"] = float(out[1])
             for name, algorithm in (("gmsh_fd", 6), ("gmsh_d", 5)):
                 if tri > args.gmsh_max:
                     continue
                 gm = os.path.join(tmp, name + ".msh")
                 s_g, rss_g, _ = timed(["gmsh", "-2", "-nt", "1", "-algo", "frontal" if algorithm == 6 else "del2d",
-                                       geo, "-format", "msh41", "-bin", "-o", gm])
+                                       geo, "-format", "msh41", "-bin", "-o", gm], repeat=args.repeat)
                 t_g, amin, amean = quality(gm)
                 row[name] = (s_g, rss_g / t_g, t_g, amin, amean)
             rows.append(row)
