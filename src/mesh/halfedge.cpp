@@ -122,10 +122,10 @@ bool HalfEdgeMesh::locally_delaunay(std::uint32_t e) const {
 }
 
 std::size_t HalfEdgeMesh::make_delaunay() {
+  // Only the edges that fail start the flips (usually few or none: no memory per edge).
   std::vector<std::uint32_t> stack;
-  stack.reserve(origin_.size());
   for (std::uint32_t e = 0; e < origin_.size(); ++e) {
-    if (twin_[e] != kNone && e < twin_[e]) stack.push_back(e);
+    if (twin_[e] != kNone && e < twin_[e] && !locally_delaunay(e)) stack.push_back(e);
   }
   return lawson(stack);
 }

@@ -319,6 +319,9 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
     flip_around_moved();
     queue_neighbourhood_of_moved();
   }
+  // The flips above start only around the moves longer than the settle distance; one scan of
+  // every edge makes sure the result is Delaunay (it finds nothing to flip on the shared cases).
+  if (options.delaunay_flips) stats.flips += mesh.make_delaunay();
   return stats;
 }
 
