@@ -242,7 +242,10 @@ class Advancer {
       p = mid + normal * height;
       double at = size_.at_or_nan(mid + normal * (options_.size_sample_height * height));
       if (!std::isfinite(at)) break;
-      d = iteration == 0 ? at : 0.5 * (d + at);
+      double next = iteration == 0 ? at : 0.5 * (d + at);
+      bool fixed = next == d;  // the next iteration would compute the same again (constant rho)
+      d = next;
+      if (fixed) break;
     }
     d = std::clamp(d, lo, hi);
     p = mid + normal * std::sqrt(d * d - 0.25 * length * length);
