@@ -194,14 +194,16 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
 
   stage = std::chrono::steady_clock::now();
   if (job.sweeps > 0) {
-    HalfEdgeMesh working(points, r.triangles);
+    // The points and triangles live in the half-edge copy while it is smoothed (a lower peak).
+    HalfEdgeMesh working(std::move(points), r.triangles);
+    std::vector<Triangle>().swap(r.triangles);
     SmoothOptions smooth_options;
     smooth_options.sweeps = job.sweeps;
     smooth_options.monitor = &monitor;
     smooth_options.size = &size;
     smooth(working, smooth_options);
     r.triangles = working.triangles();
-    for (std::size_t v = 0; v < points.size(); ++v) points[v] = working.point(static_cast<std::uint32_t>(v));
+    points = working.points();
   }
   r.seconds_smooth = seconds_since(stage);
   r.points = std::move(points);
