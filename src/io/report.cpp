@@ -65,7 +65,6 @@ Json counts(const Mesh& mesh, const MeshStats& stats) {
   for (const MeshEntity& e : mesh.entities) {
     if (e.dim == 2) surfaces[e.tag];
   }
-  std::vector<double> alphas = triangle_alphas(mesh);
   // The triangles come in runs of one surface (the mesher writes each surface's in one run).
   // When every surface has a single run, a node's distinct surfaces are counted with a stamp per
   // node (the run it was last counted in); otherwise by sorting the (surface, node) pairs.
@@ -85,8 +84,10 @@ Json counts(const Mesh& mesh, const MeshStats& stats) {
     Surface& info = surfaces[s];
     for (std::size_t t = runs[r].first; t < runs[r].second; ++t) {
       ++info.triangles;
-      info.alpha_min = std::min(info.alpha_min, alphas[t]);
-      info.alpha_sum += alphas[t];
+      const auto& tri = mesh.triangles[t];
+      double alpha = triangle_alpha(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]);
+      info.alpha_min = std::min(info.alpha_min, alpha);
+      info.alpha_sum += alpha;
       for (std::uint32_t v : mesh.triangles[t]) {
         if (!single_runs) {
           corners.emplace_back(s, v);

@@ -99,31 +99,35 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size) {
     auto [u, v] = ends(e);
     vertex_count = std::max<std::size_t>(vertex_count, std::max(u, v) + std::size_t{1});
   }
-  std::vector<std::uint64_t> keys;
-  keys.reserve(count / 2 + 1);
+  // One pass over the grouped edges: the first of each group is the edge.
+  const bool conformity = size != nullptr;
+  double sum = 0;
+  std::size_t in_range = 0, edges = 0;
+  q.conformity_min = INFINITY;
+  q.conformity_max = 0;
+  const double lo = 1.0 / std::sqrt(2.0), hi = std::sqrt(2.0);
+  std::uint64_t previous = 0;
   for (std::uint32_t e : detail::order_edges_by_key(count, vertex_count, ends)) {
     auto [u, v] = ends(e);
     std::uint64_t k = key(u, v);
-    if (keys.empty() || keys.back() != k) keys.push_back(k);
+    if (edges > 0 && k == previous) continue;
+    previous = k;
+    ++edges;
+    if (!conformity) continue;
+    Vec2 p = mesh.points[u], r = mesh.points[v];
+    double c = distance(p, r) / (*size)(0.5 * (p + r));
+    sum += c;
+    in_range += (c >= lo && c <= hi) ? 1 : 0;
+    q.conformity_min = std::min(q.conformity_min, c);
+    q.conformity_max = std::max(q.conformity_max, c);
   }
-  q.edges = keys.size();
-  if (size && !keys.empty()) {
+  q.edges = edges;
+  if (conformity && edges > 0) {
     q.has_conformity = true;
-    double sum = 0;
-    std::size_t in_range = 0;
-    q.conformity_min = INFINITY;
-    q.conformity_max = 0;
-    const double lo = 1.0 / std::sqrt(2.0), hi = std::sqrt(2.0);
-    for (std::uint64_t k : keys) {
-      Vec2 p = mesh.points[k >> 32], r = mesh.points[k & 0xffffffffu];
-      double c = distance(p, r) / (*size)(0.5 * (p + r));
-      sum += c;
-      in_range += (c >= lo && c <= hi) ? 1 : 0;
-      q.conformity_min = std::min(q.conformity_min, c);
-      q.conformity_max = std::max(q.conformity_max, c);
-    }
-    q.conformity_mean = sum / static_cast<double>(keys.size());
-    q.conformity_in_range = static_cast<double>(in_range) / static_cast<double>(keys.size());
+    q.conformity_mean = sum / static_cast<double>(edges);
+    q.conformity_in_range = static_cast<double>(in_range) / static_cast<double>(edges);
+  } else {
+    q.conformity_min = q.conformity_max = 0;
   }
   return q;
 }
