@@ -12,7 +12,9 @@
 // conservative.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -77,8 +79,8 @@ class QuadIndex {
   std::uint32_t locate(Vec2 p, std::uint32_t* path, int* path_length) const;
 
   // Calls leaf(node) for the leaves whose box (grown by its reach for segment queries) meets the
-  // box, depth first, SW SE NW NE, within the deepest node that holds all of them. Iterative: an explicit stack of pending nodes (at most three
-  // siblings per level wait), no recursion.
+  // box, depth first, SW SE NW NE, within the deepest node that holds all of them. Iterative: an
+  // explicit stack of pending nodes (at most three siblings per level wait), no recursion.
   template <class Leaf>
   void visit(const BBox& box, bool segments, Leaf&& leaf) const {
     struct Pending {
@@ -88,11 +90,16 @@ class QuadIndex {
     // First the deepest node known to hold every item that can meet the box: from the root,
     // while the box grown by the node's reach lies within one child (an item outside that child
     // has its midpoint outside the grown box, so it cannot reach the box), go down to it.
+    // A segment is filed under its midpoint, so a segment query grows the cells by the reach, and
+    // by a pad of a few ulps of the coordinates for the rounding of the midpoint and of the sums.
+    const double pad = segments ? 1e-13 * std::max({std::fabs(box.lo.x), std::fabs(box.hi.x), std::fabs(box.lo.y),
+                                                    std::fabs(box.hi.y), root_half_})
+                                : 0.0;
     Pending start{root_centre_.x, root_centre_.y, root_half_, 0};
     for (;;) {
       const Node& n = nodes_[start.node];
       if (n.child == kNone) break;
-      double grow = segments ? static_cast<double>(n.reach) : 0.0;
+      double grow = segments ? static_cast<double>(n.reach) + pad : 0.0;
       int east = box.lo.x - grow >= start.x ? 1 : (box.hi.x + grow < start.x ? 0 : -1);
       int north = box.lo.y - grow >= start.y ? 1 : (box.hi.y + grow < start.y ? 0 : -1);
       if (east < 0 || north < 0) break;
@@ -106,7 +113,7 @@ class QuadIndex {
     while (top > 0) {
       Pending at = stack[--top];
       const Node& n = nodes_[at.node];
-      double h = at.half + (segments ? static_cast<double>(n.reach) : 0.0);
+      double h = at.half + (segments ? static_cast<double>(n.reach) + pad : 0.0);
       if (box.lo.x > at.x + h || box.hi.x < at.x - h || box.lo.y > at.y + h || box.hi.y < at.y - h) continue;
       if (n.child == kNone) {
         leaf(at.node);
