@@ -1,0 +1,158 @@
+// The library's private data structures that the speed work rests on: the linear edge grouping,
+// the quadtree's queries (superset of every item that meets the box, on graded trees and far from
+// the origin), the front's reuse of segment ids, and the Delaunay scan of the half-edge mesh.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "front/front_state.h"
+#include "front/spatial_index.h"
+#include "frontmesh/halfedge.h"
+#include "mesh/edge_order.h"
+
+namespace frontmesh {
+namespace {
+
+TEST(EdgeOrder, SameOrderAsSortingTheKeys) {
+  std::mt19937_64 random(7);
+  for (std::size_t vertices : {1u, 2u, 5u, 40u, 1000u}) {
+    std::uniform_int_distribution<std::uint32_t> vertex(0, static_cast<std::uint32_t>(vertices - 1));
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges(3 * vertices + 7);
+    for (auto& e : edges) e = {vertex(random), vertex(random)};
+    // Some edges twice and three times, in both directions.
+    for (std::size_t i = 0; i + 2 < edges.size(); i += 5) {
+      edges[i + 1] = {edges[i].second, edges[i].first};
+      if (i % 3 == 0) edges[i + 2] = edges[i];
+    }
+    std::vector<std::uint32_t> got = detail::order_edges_by_key(
+        edges.size(), vertices, [&](std::size_t i) { return edges[i]; });
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+    for (std::uint32_t i = 0; i < edges.size(); ++i) {
+      auto [a, b] = edges[i];
+      keyed.push_back({(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), i});
+    }
+    std::sort(keyed.begin(), keyed.end());
+    ASSERT_EQ(got.size(), keyed.size());
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], keyed[i].second) << "position " << i;
+  }
+}
+
+// Random points and segments in a size-graded tree; every query must report at least every point
+// inside its box and every segment whose box meets it (and may report more).
+void check_queries(Vec2 origin, double extent, std::uint64_t seed) {
+  auto size = [&](Vec2 p) {
+    double d = std::hypot(p.x - origin.x, p.y - origin.y) / extent;
+    return extent * (0.002 + 0.05 * d);
+  };
+  BBox box;
+  box.add({origin.x - extent, origin.y - extent});
+  box.add({origin.x + extent, origin.y + extent});
+  QuadIndex index(box, size, 2.5);
+  ASSERT_GT(index.leaf_count(), 100u);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> coordinate(-extent, extent), unit(0.0, 1.0);
+  std::vector<Vec2> points;
+  std::vector<std::pair<Vec2, Vec2>> segments;
+  for (std::uint32_t i = 0; i < 3000; ++i) {
+    Vec2 p{origin.x + coordinate(random), origin.y + coordinate(random)};
+    points.push_back(p);
+    index.insert_point(i, p);
+    // Segments as long as the local size, some far shorter (down to 1e-9 of it).
+    double length = size(p) * (i % 7 == 0 ? 1e-9 : 0.2 + unit(random));
+    double angle = 6.283185307179586 * unit(random);
+    Vec2 q{p.x + length * std::cos(angle), p.y + length * std::sin(angle)};
+    segments.push_back({p, q});
+    index.insert_segment(i, p, q);
+  }
+  // Remove a third of both: removed items must not come back.
+  std::vector<char> live(points.size(), 1);
+  for (std::uint32_t i = 0; i < points.size(); i += 3) {
+    index.remove_point(i);
+    index.remove_segment(i);
+    live[i] = 0;
+  }
+  for (int query = 0; query < 2000; ++query) {
+    Vec2 c = query % 2 ? points[random() % points.size()]
+                       : Vec2{origin.x + coordinate(random), origin.y + coordinate(random)};
+    double r = size(c) * (query % 5 == 0 ? 1e-7 : 0.5 + 2.0 * unit(random));
+    BBox q;
+    q.add({c.x - r, c.y - r});
+    q.add({c.x + r, c.y + r});
+    std::set<std::uint32_t> found_points, found_segments;
+    index.for_points(q, [&](std::uint32_t id) { found_points.insert(id); });
+    index.for_segments(q, [&](std::uint32_t id) { found_segments.insert(id); });
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
+      if (!live[i]) {
+        EXPECT_FALSE(found_points.count(i) || found_segments.count(i)) << "removed item " << i;
+        continue;
+      }
+      if (q.contains(points[i])) {
+        EXPECT_TRUE(found_points.count(i)) << "point " << i << ", query " << query;
+      }
+      BBox s;
+      s.add(segments[i].first);
+      s.add(segments[i].second);
+      if (s.overlaps(q)) {
+        EXPECT_TRUE(found_segments.count(i)) << "segment " << i << ", query " << query;
+      }
+    }
+  }
+}
+
+TEST(QuadIndex, QueriesFindEverythingThatMeetsTheBox) { check_queries({0.0, 0.0}, 1.0, 1); }
+
+TEST(QuadIndex, QueriesFindEverythingFarFromTheOrigin) {
+  check_queries({1e6, -3e6}, 1.0, 2);
+  check_queries({0.0, 0.0}, 1e-6, 3);
+}
+
+TEST(FrontState, RemovedSegmentIdsAreReusedExceptWithFifo) {
+  for (Strategy strategy : {Strategy::heap, Strategy::random, Strategy::fifo}) {
+    std::vector<Vec2> points;
+    for (int i = 0; i < 64; ++i) points.push_back({std::cos(0.1 * i), std::sin(0.1 * i)});
+    BBox box;
+    for (Vec2 p : points) box.add(p);
+    QuadIndex index(box, [](Vec2) { return 0.1; });
+    FrontState front(points, index, strategy, 1);
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t round = 0; round < 50; ++round) {
+      for (std::uint32_t i = 0; i + 1 < points.size(); ++i) ids.push_back(front.add(i, i + 1));
+      for (std::uint32_t s : ids) front.remove(s);
+      ids.clear();
+      EXPECT_EQ(front.live_count(), 0u);
+    }
+    if (strategy == Strategy::fifo) {
+      EXPECT_EQ(front.segment_capacity(), 50u * 63u);
+    } else {
+      EXPECT_EQ(front.segment_capacity(), 63u);
+    }
+    // A reused id carries its new segment.
+    std::uint32_t s = front.add(5, 9);
+    EXPECT_TRUE(front.alive(s));
+    EXPECT_EQ(front.a(s), 5u);
+    EXPECT_EQ(front.b(s), 9u);
+    EXPECT_EQ(front.find(5, 9), s);
+    EXPECT_EQ(front.find(4, 5), kNone);
+  }
+}
+
+TEST(HalfEdgeMesh, DelaunayScanFlipsOnlyWhatFails) {
+  // The quadrilateral (0,0) (1,0) (1,1) (0,1.2) split along the diagonal that is not Delaunay.
+  std::vector<Vec2> points{{0, 0}, {1, 0}, {1, 1}, {0, 1.2}, {2, 0.5}};
+  HalfEdgeMesh mesh(points, {{0, 1, 3}, {1, 2, 3}, {1, 4, 2}});
+  bool was_delaunay = true;
+  for (std::uint32_t e = 0; e < 9; ++e) was_delaunay = was_delaunay && mesh.locally_delaunay(e);
+  ASSERT_FALSE(was_delaunay);
+  EXPECT_EQ(mesh.make_delaunay(), 1u);
+  EXPECT_EQ(mesh.make_delaunay(), 0u);
+  for (std::uint32_t e = 0; e < 9; ++e) EXPECT_TRUE(mesh.locally_delaunay(e)) << "half-edge " << e;
+  mesh.check();
+}
+
+}  // namespace
+}  // namespace frontmesh
