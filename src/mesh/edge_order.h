@@ -1,10 +1,11 @@
 // The edges of a triangulation grouped by their undirected key (private to the library).
 //
-// order_edges_by_key returns the ids 0 .. count-1 of directed edges (a, b) ordered by
-// (min(a, b), max(a, b), id): the order a full sort on the 64-bit key would give, so the two
-// half-edges of an edge end up adjacent. It is a counting sort on min(a, b) followed by sorting
-// each bucket on (max, id); buckets hold as many edges as a vertex has neighbours, so the whole
-// costs linear time and 4 bytes per edge plus 4 per vertex.
+// for_each_edge_group(count, ends, f) calls f(first, last) for every group of directed edges
+// (a, b) with the same {min(a, b), max(a, b)}, in increasing order of that key; [first, last) are
+// the edge ids of the group, increasing. That is the order a full sort on the 64-bit key would
+// give, found by a counting sort on min(a, b) followed by sorting each bucket on (max, id): buckets
+// hold as many edges as a vertex has neighbours, so the whole costs linear time and 4 bytes per
+// edge plus 4 per vertex.
 #pragma once
 
 #include <algorithm>
@@ -14,15 +15,20 @@
 
 namespace frontmesh::detail {
 
-// ends(i) returns the pair (a, b) of edge i; every vertex id is below vertex_count.
-template <class Ends>
-std::vector<std::uint32_t> order_edges_by_key(std::size_t count, std::size_t vertex_count, Ends&& ends) {
-  std::vector<std::uint32_t> start(vertex_count + 1, 0);
+// ends(i) returns the pair (a, b) of edge i, i < count.
+template <class Ends, class Group>
+void for_each_edge_group(std::size_t count, Ends&& ends, Group&& f) {
+  std::size_t buckets = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    auto [a, b] = ends(i);
+    buckets = std::max<std::size_t>(buckets, std::min(a, b) + std::size_t{1});
+  }
+  std::vector<std::uint32_t> start(buckets + 1, 0);
   for (std::size_t i = 0; i < count; ++i) {
     auto [a, b] = ends(i);
     ++start[std::min(a, b) + 1];
   }
-  for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  for (std::size_t v = 0; v < buckets; ++v) start[v + 1] += start[v];
   std::vector<std::uint32_t> order(count);
   {
     std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
@@ -31,17 +37,23 @@ std::vector<std::uint32_t> order_edges_by_key(std::size_t count, std::size_t ver
       order[cursor[std::min(a, b)]++] = static_cast<std::uint32_t>(i);
     }
   }
-  for (std::size_t v = 0; v < vertex_count; ++v) {
-    auto first = order.begin() + start[v], last = order.begin() + start[v + 1];
-    if (last - first < 2) continue;
+  auto larger = [&](std::uint32_t e) {
+    auto [a, b] = ends(e);
+    return std::max(a, b);
+  };
+  for (std::size_t v = 0; v < buckets; ++v) {
+    const std::uint32_t* first = order.data() + start[v];
+    const std::uint32_t* last = order.data() + start[v + 1];
     // Ids are increasing within the bucket already; order on the larger end, ties by id.
-    std::stable_sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
-      auto [xa, xb] = ends(x);
-      auto [ya, yb] = ends(y);
-      return std::max(xa, xb) < std::max(ya, yb);
-    });
+    std::stable_sort(order.begin() + start[v], order.begin() + start[v + 1],
+                     [&](std::uint32_t x, std::uint32_t y) { return larger(x) < larger(y); });
+    while (first != last) {
+      const std::uint32_t* end = first + 1;
+      while (end != last && larger(*end) == larger(*first)) ++end;
+      f(first, end);
+      first = end;
+    }
   }
-  return order;
 }
 
 }  // namespace frontmesh::detail

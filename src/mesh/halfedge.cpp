@@ -17,28 +17,18 @@ HalfEdgeMesh::HalfEdgeMesh(std::vector<Vec2> points, const std::vector<std::arra
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     for (int k = 0; k < 3; ++k) origin_[3 * t + k] = triangles[t][k];
   }
-  // Pair half-edges: grouped by their undirected key, twins are adjacent.
-  std::size_t vertex_count = points_.size();
-  for (std::uint32_t v : origin_) vertex_count = std::max<std::size_t>(vertex_count, v + std::size_t{1});
+  // Pair half-edges: grouped by their undirected key, twins are one group.
   auto ends = [this](std::size_t e) {
     return std::pair<std::uint32_t, std::uint32_t>{origin_[e], origin_[next(static_cast<std::uint32_t>(e))]};
   };
-  std::vector<std::uint32_t> order = detail::order_edges_by_key(origin_.size(), vertex_count, ends);
-  auto same_edge = [&](std::uint32_t x, std::uint32_t y) {
-    auto [xa, xb] = ends(x);
-    auto [ya, yb] = ends(y);
-    return std::min(xa, xb) == std::min(ya, yb) && std::max(xa, xb) == std::max(ya, yb);
-  };
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i + 1;
-    while (j < order.size() && same_edge(order[i], order[j])) ++j;
-    if (j - i > 2) {
-      auto [a, b] = ends(order[i]);
+  detail::for_each_edge_group(origin_.size(), ends, [&](const std::uint32_t* first, const std::uint32_t* last) {
+    if (last - first > 2) {
+      auto [a, b] = ends(*first);
       throw InternalError(fmt::format("triangulation edge ({}, {}) is in {} triangles", std::min(a, b),
-                                      std::max(a, b), j - i));
+                                      std::max(a, b), last - first));
     }
-    if (j - i == 2) {
-      std::uint32_t e = order[i], f = order[i + 1];
+    if (last - first == 2) {
+      std::uint32_t e = first[0], f = first[1];
       if (origin_[e] == origin_[f]) {
         throw InternalError(fmt::format("triangulation edge ({}, {}) is used twice in the same direction",
                                         origin_[e], origin_[next(e)]));
@@ -46,8 +36,7 @@ HalfEdgeMesh::HalfEdgeMesh(std::vector<Vec2> points, const std::vector<std::arra
       twin_[e] = f;
       twin_[f] = e;
     }
-    i = j;
-  }
+  });
   rebuild_outgoing();
 }
 

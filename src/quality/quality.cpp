@@ -84,43 +84,30 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size) {
     q.alpha_min = q.beta_min = q.angle_min = 0;
   }
   // Unique undirected edges of the triangles (or the line elements of a 1D mesh), in increasing
-  // order of their key (min, max): grouped in linear time, one of each group kept.
-  auto key = [](std::uint32_t u, std::uint32_t v) {
-    return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
-  };
+  // order of their key (min, max): the first edge of each group.
   auto ends = [&mesh](std::size_t e) {
     if (mesh.triangles.empty()) return std::pair<std::uint32_t, std::uint32_t>{mesh.edges[e][0], mesh.edges[e][1]};
     const auto& t = mesh.triangles[e / 3];
     return std::pair<std::uint32_t, std::uint32_t>{t[e % 3], t[(e + 1) % 3]};
   };
   std::size_t count = mesh.triangles.empty() ? mesh.edges.size() : 3 * mesh.triangles.size();
-  std::size_t vertex_count = mesh.points.size();
-  for (std::size_t e = 0; e < count; ++e) {
-    auto [u, v] = ends(e);
-    vertex_count = std::max<std::size_t>(vertex_count, std::max(u, v) + std::size_t{1});
-  }
-  // One pass over the grouped edges: the first of each group is the edge.
   const bool conformity = size != nullptr;
   double sum = 0;
   std::size_t in_range = 0, edges = 0;
   q.conformity_min = INFINITY;
   q.conformity_max = 0;
   const double lo = 1.0 / std::sqrt(2.0), hi = std::sqrt(2.0);
-  std::uint64_t previous = 0;
-  for (std::uint32_t e : detail::order_edges_by_key(count, vertex_count, ends)) {
-    auto [u, v] = ends(e);
-    std::uint64_t k = key(u, v);
-    if (edges > 0 && k == previous) continue;
-    previous = k;
+  detail::for_each_edge_group(count, ends, [&](const std::uint32_t* first, const std::uint32_t*) {
     ++edges;
-    if (!conformity) continue;
+    if (!conformity) return;
+    auto [u, v] = ends(*first);
     Vec2 p = mesh.points[u], r = mesh.points[v];
     double c = distance(p, r) / (*size)(0.5 * (p + r));
     sum += c;
     in_range += (c >= lo && c <= hi) ? 1 : 0;
     q.conformity_min = std::min(q.conformity_min, c);
     q.conformity_max = std::max(q.conformity_max, c);
-  }
+  });
   q.edges = edges;
   if (conformity && edges > 0) {
     q.has_conformity = true;

@@ -29,8 +29,13 @@ TEST(EdgeOrder, SameOrderAsSortingTheKeys) {
       edges[i + 1] = {edges[i].second, edges[i].first};
       if (i % 3 == 0) edges[i + 2] = edges[i];
     }
-    std::vector<std::uint32_t> got = detail::order_edges_by_key(
-        edges.size(), vertices, [&](std::size_t i) { return edges[i]; });
+    std::vector<std::uint32_t> got;
+    std::vector<std::size_t> group_starts;
+    detail::for_each_edge_group(edges.size(), [&](std::size_t i) { return edges[i]; },
+                                [&](const std::uint32_t* first, const std::uint32_t* last) {
+                                  group_starts.push_back(got.size());
+                                  got.insert(got.end(), first, last);
+                                });
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
     for (std::uint32_t i = 0; i < edges.size(); ++i) {
       auto [a, b] = edges[i];
@@ -39,6 +44,12 @@ TEST(EdgeOrder, SameOrderAsSortingTheKeys) {
     std::sort(keyed.begin(), keyed.end());
     ASSERT_EQ(got.size(), keyed.size());
     for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], keyed[i].second) << "position " << i;
+    // A group starts exactly where the key changes.
+    std::vector<std::size_t> key_changes;
+    for (std::size_t i = 0; i < keyed.size(); ++i) {
+      if (i == 0 || keyed[i].first != keyed[i - 1].first) key_changes.push_back(i);
+    }
+    EXPECT_EQ(group_starts, key_changes);
   }
 }
 
