@@ -186,10 +186,14 @@ class Advancer {
     });
     index_.for_segments(box, [&](std::uint32_t t) {
       if (!front_.alive(t)) return;
-      std::uint32_t u = front_.a(t), v = front_.b(t);
-      NearSegment near{t, u, v, points_[u], points_[v]};
+      NearSegment near = near_segment(t);
       if (near.meets(box)) near_segments_.push_back(near);
     });
+  }
+
+  NearSegment near_segment(std::uint32_t t) const {
+    std::uint32_t u = front_.a(t), v = front_.b(t);
+    return {t, u, v, points_[u], points_[v]};
   }
 
   // f(NearPoint) for every active point in the box, and possibly some more near it.
@@ -214,9 +218,7 @@ class Advancer {
       return;
     }
     index_.for_segments(box, [&](std::uint32_t t) {
-      if (!front_.alive(t)) return;
-      std::uint32_t u = front_.a(t), v = front_.b(t);
-      f(NearSegment{t, u, v, points_[u], points_[v]});
+      if (front_.alive(t)) f(near_segment(t));
     });
   }
 
