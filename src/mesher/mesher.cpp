@@ -286,7 +286,7 @@ MeshResult mesh(const Model& model, const Options& options) {
   result.stats.boundary_nodes = boundary.nodes.size();
   if (options.boundary_only) {
     result.mesh = boundary_mesh_to_mesh(model, boundary);
-    result.size = size;
+    result.size = std::move(size);
     result.stats.seconds_total = seconds_since(start);
     return result;
   }
@@ -301,7 +301,8 @@ MeshResult mesh(const Model& model, const Options& options) {
   front_options.monitor = &monitor;
   // The predicted size of the mesh, checked against --max-elements and the memory before any
   // work is done (with point sizes: before their extension is built, which is costly for huge
-  // meshes; the count is the same).
+  // meshes. The extension interpolates the same point sizes on the same triangulation of the
+  // boundary nodes, so only a gradation, which lowers sizes, needs the count again.)
   auto refuse_if_predicted_too_large = [&](double predicted) {
     if (predicted > options.max_elements) {
       throw LimitExceeded(fmt::format(
@@ -311,13 +312,18 @@ MeshResult mesh(const Model& model, const Options& options) {
     }
     refuse_if_too_large(options, predicted);
   };
+  double predicted = -1.0;
   if (size.needs_boundary_extension()) {
     std::vector<double> point_sizes = boundary_point_sizes(model, boundary, size);
-    refuse_if_predicted_too_large(predicted_triangles(model, boundary, size, &point_sizes));
+    predicted = predicted_triangles(model, boundary, size, &point_sizes);
+    refuse_if_predicted_too_large(predicted);
     size.set_boundary_extension(boundary_extension(model, boundary, std::move(point_sizes)));
   }
-  result.stats.predicted_triangles = predicted_triangles(model, boundary, size);
-  refuse_if_predicted_too_large(result.stats.predicted_triangles);
+  if (predicted < 0.0 || size.gradation() > 0.0) {
+    predicted = predicted_triangles(model, boundary, size);
+    refuse_if_predicted_too_large(predicted);
+  }
+  result.stats.predicted_triangles = predicted;
   // Stages (2)-(4) per surface: independent, so on --threads workers, each with its own copy of
   // the size field (fields keep evaluation state) and of the monitor (only the first reports
   // progress). The results are merged in surface order: the mesh does not depend on the threads.
@@ -381,7 +387,7 @@ MeshResult mesh(const Model& model, const Options& options) {
     result.stats.interior_points += part.interior_points;
   }
   out.compute_neighbours();
-  result.size = size;
+  result.size = std::move(size);
   result.stats.seconds_total = seconds_since(start);
   return result;
 }

@@ -255,10 +255,10 @@ double SizeField::at_or_nan(Vec2 p) const noexcept {
       double h = graded_->value(p);
       return h > 0.0 && std::isfinite(h) ? h : NAN;
     }
-    return finish(p, combine(p, 0.0));
   } catch (const Error&) {
     return NAN;
   }
+  return at_or_nan(p, 0.0);
 }
 
 double SizeField::at_or_nan(Vec2 p, double point_lc) const noexcept {
