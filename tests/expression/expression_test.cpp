@@ -26,20 +26,14 @@
 namespace frontmesh {
 namespace {
 
+using expression_test::kExact;
+using expression_test::kInf;
+using expression_test::kMuparser;
+using expression_test::kNan;
+using expression_test::kXyz;
 using expression_test::MuparserReference;
-
-const std::vector<std::string> kXyz = {"x", "y", "z"};
-using Powers = ExpressionOptions::Powers;
-const ExpressionOptions kExact{.powers = Powers::Exact};
-const ExpressionOptions kMuparser{.powers = Powers::Muparser};
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Same value: bit for bit, or both NaN (muparser and we may give NaNs of different signs).
-bool same(double a, double b) {
-  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
+using expression_test::Powers;
+using expression_test::same;
 
 // Distance in units in the last place between two finite doubles of the same sign.
 std::uint64_t ulps(double a, double b) {

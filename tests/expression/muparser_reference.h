@@ -6,13 +6,21 @@
 // asked; off, muparser evaluates the expression as written and CompiledExpression with
 // fast_powers = false must agree bit for bit (min and max: see min_of). `std_builtins` redefines muparser's own asinh,
 // acosh, atanh and log2 (log formulas) as the std:: functions CompiledExpression uses on purpose.
+//
+// Also the constants and the bit-for-bit comparison that every expression test uses.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <muParser.h>
+
+#include "frontmesh/sizing.h"
 
 namespace expression_test {
 
@@ -121,5 +129,18 @@ class MuparserReference {
   mu::Parser parser_;
   double x_ = 0.0, y_ = 0.0, z_ = 0.0;
 };
+
+inline const std::vector<std::string> kXyz = {"x", "y", "z"};
+using Powers = frontmesh::ExpressionOptions::Powers;
+inline const frontmesh::ExpressionOptions kExact{.powers = Powers::Exact};
+inline const frontmesh::ExpressionOptions kMuparser{.powers = Powers::Muparser};
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Same value: bit for bit, or both NaN (muparser and we may give NaNs of different signs).
+inline bool same(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 }  // namespace expression_test

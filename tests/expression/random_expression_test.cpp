@@ -24,19 +24,14 @@
 namespace frontmesh {
 namespace {
 
+using expression_test::kExact;
+using expression_test::kInf;
+using expression_test::kMuparser;
+using expression_test::kNan;
+using expression_test::kXyz;
 using expression_test::MuparserReference;
-
-const std::vector<std::string> kXyz = {"x", "y", "z"};
-using Powers = ExpressionOptions::Powers;
-const ExpressionOptions kExact{.powers = Powers::Exact};
-const ExpressionOptions kMuparser{.powers = Powers::Muparser};
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-bool same(double a, double b) {
-  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
+using expression_test::Powers;
+using expression_test::same;
 
 // The MathEval string of Field[1] in a shared NACA case.
 std::string field_expression(const std::string& case_name) {

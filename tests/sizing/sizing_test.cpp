@@ -63,7 +63,7 @@ Mesh.MeshSizeMin = 0.2;
 Mesh.MeshSizeMax = 0.6;
 Mesh.MeshSizeFactor = 0.5;
 )");
-  // Without the gradation (on by default: this size grows at 0.5 > kDefaultGradation).
+  // Without the gradation, whatever the default (this size grows at 0.5, more than any G would allow).
   SizeOverrides ungraded;
   ungraded.gradation = 0.0;
   SizeField size = SizeField::from_model(doc.model, ungraded);
