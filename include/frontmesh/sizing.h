@@ -43,7 +43,8 @@ class Field {
   virtual std::string describe() const = 0;
 };
 
-// Gmsh's MathEval field: an expression of x, y (and z = 0) evaluated with muparser.
+// Gmsh's MathEval field: an expression of x, y (and z = 0) compiled by CompiledExpression
+// (src/sizing/expression.h) in muparser's dialect.
 // Syntax: Gmsh's MathEx (+ - * / ^ %, parentheses, sqrt abs floor ceil round min max sign step,
 // trigonometric/exponential/logarithmic functions, capitalised aliases such as Sqrt, constant pi)
 // plus, as frontmesh extensions, comparisons, &&, ||, ?: and atan2. Throws InvalidSizeField at

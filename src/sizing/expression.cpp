@@ -1161,7 +1161,6 @@ CompiledExpression CompiledExpression::compile(std::string_view text,
   const int root = parser.parse();
 
   CompiledExpression e;
-  e.text_ = std::string(text);
   e.variable_count_ = variables.size();
 
   // Reachable nodes, their use counts, and the fixed registers: constants then variables, each in

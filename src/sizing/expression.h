@@ -55,7 +55,8 @@ namespace frontmesh {
 
 struct ExpressionOptions {
   // How a^n with a literal exponent n is computed. In every mode a^0 = 1 and a^1 = a (exact for
-  // every a, NaN included), and a^2 of a base that is not a plain variable may use SquarePow: a*a
+  // every a, NaN included). Exact and Muparser compute a^2 by SquarePow (Muparser: when the base
+  // is not a plain variable; Fast multiplies out instead): a*a
   // when Dekker's exact product shows a*a is farther than 0.05 ulp from a rounding tie, so that
   // glibc's pow (worst-case error 0.54 ulp, as its source states) must round to it too; std::pow
   // otherwise. It gives std::pow's values bit for bit at a fraction of the cost (checked by
@@ -104,7 +105,6 @@ class CompiledExpression {
   // not use variable k. Thread-safe.
   void evaluate_many(const double* const* columns, std::size_t n, double* out) const;
 
-  const std::string& text() const { return text_; }
   std::size_t variable_count() const { return variable_count_; }
   bool uses_variable(std::size_t k) const;
   // True when the expression does not depend on the variables; constant_value() is then its value.
@@ -121,7 +121,6 @@ class CompiledExpression {
 
   CompiledExpression() = default;
 
-  std::string text_;
   std::size_t variable_count_ = 0;
   // Registers [0, constants_.size()) hold constants_, the next variable_of_register_.size() ones
   // the variables variable_of_register_[k]; temporaries follow.

@@ -74,7 +74,8 @@ class MathEvalField final : public Field {
   }
 
   // muparser's powers: the values MathEvalField gave when it ran on muparser (bit for bit on the
-  // shared NACA cases, hence the same meshes), for a few ns per evaluation more than Powers::Fast.
+  // shared NACA cases, hence the same meshes); about 18 ns per evaluation more than Powers::Fast
+  // on them (docs/benchmarks.md, "Size expressions").
   static constexpr ExpressionOptions kMathEvalOptions{.powers = ExpressionOptions::Powers::Muparser};
 
   std::string expression_;
