@@ -44,9 +44,24 @@ void for_each_edge_group(std::size_t count, Ends&& ends, Group&& f) {
   for (std::size_t v = 0; v < buckets; ++v) {
     const std::uint32_t* first = order.data() + start[v];
     const std::uint32_t* last = order.data() + start[v + 1];
-    // Ids are increasing within the bucket already; order on the larger end, ties by id.
-    std::stable_sort(order.begin() + start[v], order.begin() + start[v + 1],
-                     [&](std::uint32_t x, std::uint32_t y) { return larger(x) < larger(y); });
+    // Order the bucket on the larger end, ties by id. Buckets hold a few edges (a vertex's
+    // degree), sorted by insertion; std::stable_sort would allocate a buffer per bucket. Large
+    // ones (a fan) take std::sort on (larger end, id).
+    std::uint32_t* bucket = order.data() + start[v];
+    const std::size_t n = start[v + 1] - start[v];
+    if (n > 32) {
+      std::sort(bucket, bucket + n, [&](std::uint32_t x, std::uint32_t y) {
+        return std::pair(larger(x), x) < std::pair(larger(y), y);
+      });
+    } else {
+      for (std::size_t i = 1; i < n; ++i) {  // the ids come in increasing order: stable is enough
+        std::uint32_t e = bucket[i];
+        auto key = larger(e);
+        std::size_t j = i;
+        for (; j > 0 && larger(bucket[j - 1]) > key; --j) bucket[j] = bucket[j - 1];
+        bucket[j] = e;
+      }
+    }
     while (first != last) {
       const std::uint32_t* end = first + 1;
       while (end != last && larger(*end) == larger(*first)) ++end;
