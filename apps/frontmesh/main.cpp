@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -39,7 +40,8 @@ struct CommandLine {
   bool verbose = false;
 };
 
-void print_summary(const frontmesh::MeshResult& result, const CommandLine& cli) {
+// q: the mesh's quality (unused for a boundary-only run).
+void print_summary(const frontmesh::MeshResult& result, const CommandLine& cli, const frontmesh::QualitySummary* q) {
   const frontmesh::Mesh& m = result.mesh;
   if (cli.options.boundary_only) {
     std::fprintf(stderr, "nod=%zu seg=%zu curves=%zu time=%.3fs\n", m.node_count(), m.edges.size(),
@@ -48,12 +50,11 @@ void print_summary(const frontmesh::MeshResult& result, const CommandLine& cli) 
                  result.stats.seconds_total);
     return;
   }
-  frontmesh::QualitySummary q = frontmesh::measure_quality(m, &result.size);
   std::fprintf(stderr,
                "tri=%zu nod=%zu alpha min/mean %.4f/%.4f beta min/mean %.4f/%.4f conformity %.1f%% "
                "angles %.1f-%.1f time=%.3fs\n",
-               m.triangle_count(), m.node_count(), q.alpha_min, q.alpha_mean, q.beta_min, q.beta_mean,
-               100.0 * q.conformity_in_range, q.angle_min, q.angle_max, result.stats.seconds_total);
+               m.triangle_count(), m.node_count(), q->alpha_min, q->alpha_mean, q->beta_min, q->beta_mean,
+               100.0 * q->conformity_in_range, q->angle_min, q->angle_max, result.stats.seconds_total);
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -113,10 +114,17 @@ int run(const CommandLine& cli) {
   }
   if (!cli.plot.empty()) frontmesh::plot_mesh(result.mesh, cli.plot, plot);
   if (!cli.plot_quality.empty()) frontmesh::plot_quality(result.mesh, cli.plot_quality, plot);
-  if (!cli.report.empty()) {
-    frontmesh::write_report(cli.report, frontmesh::ReportInput(result, cli.options, cli.input, FRONTMESH_VERSION));
+  // The quality is measured once, for the report and the summary.
+  std::optional<frontmesh::QualitySummary> quality;
+  if (!cli.report.empty() || (!cli.quiet && !cli.options.boundary_only)) {
+    quality = frontmesh::measure_quality(result.mesh, &result.size, cli.options.threads);
   }
-  if (!cli.quiet) print_summary(result, cli);
+  if (!cli.report.empty()) {
+    frontmesh::ReportInput input(result, cli.options, cli.input, FRONTMESH_VERSION);
+    input.quality = &*quality;
+    frontmesh::write_report(cli.report, input);
+  }
+  if (!cli.quiet) print_summary(result, cli, quality ? &*quality : nullptr);
   return kExitOk;
 }
 
@@ -152,7 +160,7 @@ int main(int argc, char** argv) {
                  "background size from a mesh file (MSH with node data 'size'), combined by min");
   app.add_option("--gradation", cli.options.gradation,
                  "limit the size's growth: |grad h| <= G (0 = off; default chosen by measurement)");
-  app.add_option("--threads", cli.options.threads, "mesh independent surfaces in parallel (0 = all cores)")
+  app.add_option("--threads", cli.options.threads, "threads: surfaces in parallel, and smoothing and quality inside (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-elements", cli.options.max_elements,
                  "refuse to start a mesh predicted to exceed this many triangles")

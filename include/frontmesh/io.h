@@ -33,6 +33,8 @@
 
 namespace frontmesh {
 
+struct QualitySummary;  // quality.h
+
 struct MeshResult;
 struct Options;
 
@@ -132,6 +134,9 @@ struct ReportInput {
   const Options& options;
   std::string input_path;  // "" when the model did not come from a file (no hash then)
   std::string version;     // "" = this library's version
+  // The mesh's measure_quality against result.size when the caller has it already; null: the
+  // report measures it (on options.threads threads).
+  const QualitySummary* quality = nullptr;
 };
 std::string report_json(const ReportInput& input);  // the text write_report writes
 void write_report(const std::string& path, const ReportInput& input);

@@ -38,7 +38,8 @@ struct QualitySummary {
 std::vector<double> triangle_alphas(const Mesh& mesh);
 std::vector<double> triangle_betas(const Mesh& mesh);
 
-// Summary of the whole mesh; conformity when `size` is given (evaluated at edge midpoints).
-QualitySummary measure_quality(const Mesh& mesh, const SizeField* size = nullptr);
+// Summary of the whole mesh; conformity when `size` is given (evaluated at edge midpoints). On up
+// to `threads` threads (0 = all cores), with the same figures, bit for bit, for any count.
+QualitySummary measure_quality(const Mesh& mesh, const SizeField* size = nullptr, int threads = 1);
 
 }  // namespace frontmesh

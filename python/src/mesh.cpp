@@ -579,12 +579,12 @@ equilateral triangle and tend to 0 for degenerate ones.)doc")
       .def(
           "summary",
           [](const MeshHandle& h) {
-            // A size field keeps evaluation state (not thread-safe): measure with a copy.
+            // A size field may keep a walk hint (not thread-safe): measure with a copy.
             SizeField size = h.result.size;
             QualitySummary q;
             {
               py::gil_scoped_release release;
-              q = measure_quality(h.result.mesh, &size);
+              q = measure_quality(h.result.mesh, &size, h.options.threads);
             }
             return summary_dict(q);
           },
@@ -644,9 +644,11 @@ Raises UsageError (unknown extension or format, binary Triangle files) and IoErr
       .def(
           "report",
           [](const MeshHandle& h, std::optional<py::object> path) {
-            // With the GIL held: the report evaluates the mesh's size field, which keeps
-            // evaluation state and must not be used by two threads at once.
+            // With the GIL held: the report evaluates the mesh's size field, which may keep a
+            // walk hint and must not be used by two threads at once (the workers use copies).
             ReportInput input(h.result, h.options, h.input_path, FRONTMESH_VERSION);
+            QualitySummary quality = measure_quality(h.result.mesh, &h.result.size, h.options.threads);
+            input.quality = &quality;  // measured once for the file and the text
             if (path) {
               write_report(py::module_::import("os").attr("fspath")(*path).cast<std::string>(),
                            input);

@@ -129,7 +129,7 @@ Json report(const ReportInput& in) {
   const MeshResult& result = in.result;
   const Mesh& mesh = result.mesh;
   const MeshStats& stats = result.stats;
-  QualitySummary q = measure_quality(mesh, &result.size);
+  QualitySummary q = in.quality ? *in.quality : measure_quality(mesh, &result.size, in.options.threads);
 
   Json r;
   r["report_format"] = kReportFormat;

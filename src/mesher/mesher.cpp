@@ -2,15 +2,13 @@
 #include "frontmesh/mesher.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <thread>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include <fmt/format.h>
 
+#include "core/parallel.h"
 #include "delaunay/incremental_order.h"
 #include "frontmesh/boundary.h"
 #include "frontmesh/delaunay.h"
@@ -158,6 +156,7 @@ struct SurfaceJob {
   const Options& options;
   int sweeps;
   FrontOptions front_options;
+  int stage_threads;  // threads inside a surface's stages: --threads when one surface runs at a time
 };
 
 SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, const SizeField& size,
@@ -201,6 +200,7 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
     smooth_options.sweeps = job.sweeps;
     smooth_options.monitor = &monitor;
     smooth_options.size = &size;
+    smooth_options.threads = job.stage_threads;
     smooth(working, smooth_options);
     r.triangles = working.triangles();
     points = working.points();
@@ -252,12 +252,6 @@ void refuse_if_too_large(const Options& options, double predicted_triangles) {
         from_machine ? "available on this machine" : "allowed by --max-memory",
         from_machine ? "" : " or raise --max-memory"));
   }
-}
-
-std::size_t thread_count(int requested, std::size_t surfaces) {
-  std::size_t n = requested > 0 ? static_cast<std::size_t>(requested)
-                                : std::max<std::size_t>(std::thread::hardware_concurrency(), 1);
-  return std::min(n, surfaces);
 }
 
 }  // namespace
@@ -325,39 +319,18 @@ MeshResult mesh(const Model& model, const Options& options) {
   }
   result.stats.predicted_triangles = predicted;
   // Stages (2)-(4) per surface: independent, so on --threads workers, each with its own copy of
-  // the size field (fields keep evaluation state) and of the monitor (only the first reports
+  // the size field (a field may keep a walk hint) and of the monitor (only the first reports
   // progress). The results are merged in surface order: the mesh does not depend on the threads.
   const std::vector<PlaneSurface>& surfaces = model.surfaces();
   std::vector<SurfaceResult> parts(surfaces.size());
-  std::vector<std::exception_ptr> errors(surfaces.size());
-  SurfaceJob job{model, boundary, options, sweeps, front_options};
-  std::size_t workers = thread_count(options.threads, surfaces.size());
-  if (workers <= 1) {
-    for (std::size_t i = 0; i < surfaces.size(); ++i) parts[i] = mesh_surface(job, surfaces[i], size, monitor);
-  } else {
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    auto work = [&](std::size_t worker) {
-      SizeField mine = size;
-      RunMonitor mine_monitor = worker == 0 ? monitor : monitor.without_progress();
-      for (std::size_t i = next++; i < surfaces.size() && !failed; i = next++) {
-        try {
-          parts[i] = mesh_surface(job, surfaces[i], mine, mine_monitor);
-        } catch (...) {
-          errors[i] = std::current_exception();
-          failed = true;
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
-    work(0);
-    for (std::thread& t : pool) t.join();
-    // The error of the first surface that failed, in surface order (others may not have run).
-    for (std::exception_ptr& e : errors) {
-      if (e) std::rethrow_exception(e);
-    }
-  }
+  const std::size_t workers = detail::worker_count(options.threads, surfaces.size());
+  SurfaceJob job{model, boundary, options, sweeps, front_options, workers == 1 ? options.threads : 1};
+  std::vector<SizeField> sizes(workers - 1, size);  // worker w > 0 uses sizes[w - 1]
+  std::vector<RunMonitor> monitors(workers - 1, monitor.without_progress());
+  detail::for_chunks(surfaces.size(), workers, [&](std::size_t i, std::size_t worker) {
+    parts[i] = worker == 0 ? mesh_surface(job, surfaces[i], size, monitor)
+                           : mesh_surface(job, surfaces[i], sizes[worker - 1], monitors[worker - 1]);
+  });
   std::size_t interior_nodes = 0;
   for (const SurfaceResult& part : parts) interior_nodes += part.points.size() - part.boundary_count;
   out.points.reserve(out.points.size() + interior_nodes);

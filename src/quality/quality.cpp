@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/parallel.h"
 #include "mesh/edge_order.h"
 
 namespace frontmesh {
@@ -56,33 +57,44 @@ std::vector<double> triangle_betas(const Mesh& mesh) {
   return out;
 }
 
-QualitySummary measure_quality(const Mesh& mesh, const SizeField* size) {
-  QualitySummary q;
-  q.triangles = mesh.triangles.size();
-  q.nodes = mesh.points.size();
-  auto bin = [](double v) { return std::clamp(static_cast<int>(v * kHistogramBins), 0, kHistogramBins - 1); };
+namespace {
+
+constexpr std::size_t kChunk = std::size_t{1} << 16;  // triangles or edges per parallel chunk
+
+// The part of a summary one chunk of triangles or edges contributes.
+struct Partial {
   double alpha_sum = 0, beta_sum = 0;
-  q.alpha_min = q.beta_min = q.angle_min = INFINITY;
-  q.angle_max = 0;
-  for (const auto& tri : mesh.triangles) {
+  double alpha_min = INFINITY, beta_min = INFINITY, angle_min = INFINITY, angle_max = 0;
+  std::array<std::size_t, kHistogramBins> alpha_histogram{}, beta_histogram{};
+  double conformity_sum = 0, conformity_min = INFINITY, conformity_max = 0;
+  std::size_t in_range = 0;
+};
+
+int bin(double v) { return std::clamp(static_cast<int>(v * kHistogramBins), 0, kHistogramBins - 1); }
+
+void add_triangles(const Mesh& mesh, std::size_t first, std::size_t last, Partial& p) {
+  for (std::size_t t = first; t < last; ++t) {
+    const auto& tri = mesh.triangles[t];
     Vec2 a = mesh.points[tri[0]], b = mesh.points[tri[1]], c = mesh.points[tri[2]];
     double alpha = triangle_alpha(a, b, c), beta = triangle_beta(a, b, c);
     auto angles = triangle_angles(a, b, c);
-    alpha_sum += alpha;
-    beta_sum += beta;
-    q.alpha_min = std::min(q.alpha_min, alpha);
-    q.beta_min = std::min(q.beta_min, beta);
-    q.angle_min = std::min(q.angle_min, angles[0]);
-    q.angle_max = std::max(q.angle_max, angles[1]);
-    ++q.alpha_histogram[bin(alpha)];
-    ++q.beta_histogram[bin(beta)];
+    p.alpha_sum += alpha;
+    p.beta_sum += beta;
+    p.alpha_min = std::min(p.alpha_min, alpha);
+    p.beta_min = std::min(p.beta_min, beta);
+    p.angle_min = std::min(p.angle_min, angles[0]);
+    p.angle_max = std::max(p.angle_max, angles[1]);
+    ++p.alpha_histogram[bin(alpha)];
+    ++p.beta_histogram[bin(beta)];
   }
-  if (q.triangles > 0) {
-    q.alpha_mean = alpha_sum / static_cast<double>(q.triangles);
-    q.beta_mean = beta_sum / static_cast<double>(q.triangles);
-  } else {
-    q.alpha_min = q.beta_min = q.angle_min = 0;
-  }
+}
+
+}  // namespace
+
+QualitySummary measure_quality(const Mesh& mesh, const SizeField* size, int threads) {
+  QualitySummary q;
+  q.triangles = mesh.triangles.size();
+  q.nodes = mesh.points.size();
   // Unique undirected edges of the triangles (or the line elements of a 1D mesh), in increasing
   // order of their key (min, max): the first edge of each group.
   auto ends = [&mesh](std::size_t e) {
@@ -90,31 +102,74 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size) {
     const auto& t = mesh.triangles[e / 3];
     return std::pair<std::uint32_t, std::uint32_t>{t[e % 3], t[(e + 1) % 3]};
   };
-  std::size_t count = mesh.triangles.empty() ? mesh.edges.size() : 3 * mesh.triangles.size();
   const bool conformity = size != nullptr;
-  double sum = 0;
-  std::size_t in_range = 0, edges = 0;
-  q.conformity_min = INFINITY;
-  q.conformity_max = 0;
+  std::vector<std::uint32_t> unique_edges;
+  detail::for_each_edge_group(mesh.triangles.empty() ? mesh.edges.size() : 3 * mesh.triangles.size(), ends,
+                              [&](const std::uint32_t* first, const std::uint32_t*) {
+                                ++q.edges;
+                                if (conformity) unique_edges.push_back(*first);
+                              });
+
+  // Chunks of triangles, then chunks of edges, each summed on its own and combined in order.
+  const std::size_t triangle_chunks = detail::chunk_count(q.triangles, kChunk);
+  const std::size_t chunks = triangle_chunks + detail::chunk_count(unique_edges.size(), kChunk);
+  std::vector<Partial> partial(chunks);
+  const std::size_t workers = detail::worker_count(threads, chunks);
+  std::vector<SizeField> copies;  // worker w > 0 evaluates copies[w - 1] (fields are not shared)
+  if (conformity) copies.assign(workers - 1, *size);
   const double lo = 1.0 / std::sqrt(2.0), hi = std::sqrt(2.0);
-  detail::for_each_edge_group(count, ends, [&](const std::uint32_t* first, const std::uint32_t*) {
-    ++edges;
-    if (!conformity) return;
-    auto [u, v] = ends(*first);
-    Vec2 p = mesh.points[u], r = mesh.points[v];
-    double c = distance(p, r) / (*size)(0.5 * (p + r));
-    sum += c;
-    in_range += (c >= lo && c <= hi) ? 1 : 0;
-    q.conformity_min = std::min(q.conformity_min, c);
-    q.conformity_max = std::max(q.conformity_max, c);
+  detail::for_chunks(chunks, workers, [&](std::size_t chunk, std::size_t worker) {
+    Partial& p = partial[chunk];
+    if (chunk < triangle_chunks) {
+      add_triangles(mesh, chunk * kChunk, std::min(q.triangles, (chunk + 1) * kChunk), p);
+      return;
+    }
+    const SizeField& field = worker == 0 ? *size : copies[worker - 1];
+    std::size_t first = (chunk - triangle_chunks) * kChunk, last = std::min(unique_edges.size(), first + kChunk);
+    for (std::size_t i = first; i < last; ++i) {
+      auto [u, v] = ends(unique_edges[i]);
+      Vec2 a = mesh.points[u], b = mesh.points[v];
+      double c = distance(a, b) / field(0.5 * (a + b));
+      p.conformity_sum += c;
+      p.in_range += (c >= lo && c <= hi) ? 1 : 0;
+      p.conformity_min = std::min(p.conformity_min, c);
+      p.conformity_max = std::max(p.conformity_max, c);
+    }
   });
-  q.edges = edges;
-  if (conformity && edges > 0) {
+
+  Partial all;
+  for (const Partial& p : partial) {
+    all.alpha_sum += p.alpha_sum;
+    all.beta_sum += p.beta_sum;
+    all.alpha_min = std::min(all.alpha_min, p.alpha_min);
+    all.beta_min = std::min(all.beta_min, p.beta_min);
+    all.angle_min = std::min(all.angle_min, p.angle_min);
+    all.angle_max = std::max(all.angle_max, p.angle_max);
+    for (int k = 0; k < kHistogramBins; ++k) {
+      all.alpha_histogram[k] += p.alpha_histogram[k];
+      all.beta_histogram[k] += p.beta_histogram[k];
+    }
+    all.conformity_sum += p.conformity_sum;
+    all.in_range += p.in_range;
+    all.conformity_min = std::min(all.conformity_min, p.conformity_min);
+    all.conformity_max = std::max(all.conformity_max, p.conformity_max);
+  }
+  q.alpha_histogram = all.alpha_histogram;
+  q.beta_histogram = all.beta_histogram;
+  if (q.triangles > 0) {
+    q.alpha_min = all.alpha_min;
+    q.beta_min = all.beta_min;
+    q.angle_min = all.angle_min;
+    q.angle_max = all.angle_max;
+    q.alpha_mean = all.alpha_sum / static_cast<double>(q.triangles);
+    q.beta_mean = all.beta_sum / static_cast<double>(q.triangles);
+  }
+  if (conformity && q.edges > 0) {
     q.has_conformity = true;
-    q.conformity_mean = sum / static_cast<double>(edges);
-    q.conformity_in_range = static_cast<double>(in_range) / static_cast<double>(edges);
-  } else {
-    q.conformity_min = q.conformity_max = 0;
+    q.conformity_mean = all.conformity_sum / static_cast<double>(q.edges);
+    q.conformity_in_range = static_cast<double>(all.in_range) / static_cast<double>(q.edges);
+    q.conformity_min = all.conformity_min;
+    q.conformity_max = all.conformity_max;
   }
   return q;
 }

@@ -246,5 +246,55 @@ TEST(MesherThreads, AWorkersErrorIsRethrown) {
   EXPECT_THROW(mesh(model, options), TimeLimitExceeded);
 }
 
+// measure_quality splits the triangles and the edges into fixed chunks: the same figures, bit for
+// bit, on any number of threads. A jittered grid of 180,000 triangles spans several chunks.
+TEST(QualityThreads, SameSummaryWhateverTheThreadCount) {
+  Model model = model_of(kSquare);
+  SizeOverrides overrides;
+  overrides.expression = "0.002 + 0.01 * x * y";
+  SizeField size = SizeField::from_model(model, overrides);
+  const std::uint32_t n = 300;
+  Mesh grid;
+  for (std::uint32_t j = 0; j <= n; ++j) {
+    for (std::uint32_t i = 0; i <= n; ++i) {
+      double jitter = 0.3 * std::sin(12.9898 * i + 78.233 * j);  // deterministic, in (-0.3, 0.3)
+      grid.points.push_back(Vec2{(i + jitter) / n, (j - jitter) / n});
+    }
+  }
+  for (std::uint32_t j = 0; j < n; ++j) {
+    for (std::uint32_t i = 0; i < n; ++i) {
+      std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      grid.triangles.push_back({a, b, d});
+      grid.triangles.push_back({a, d, c});
+    }
+  }
+  QualitySummary one = measure_quality(grid, &size, 1);
+  EXPECT_EQ(one.triangles, 2u * n * n);
+  EXPECT_EQ(one.edges, 2u * n * (n + 1) + n * n);
+  EXPECT_TRUE(one.has_conformity);
+  std::size_t histogram = 0;
+  for (std::size_t k : one.alpha_histogram) histogram += k;
+  EXPECT_EQ(histogram, one.triangles);
+  EXPECT_GT(one.alpha_min, 0.0);
+  EXPECT_LT(one.alpha_min, one.alpha_mean);
+  EXPECT_LT(one.conformity_min, one.conformity_max);
+  for (int threads : {2, 3, 8, 0}) {
+    QualitySummary q = measure_quality(grid, &size, threads);
+    EXPECT_EQ(q.edges, one.edges) << threads;
+    EXPECT_EQ(q.alpha_min, one.alpha_min) << threads;
+    EXPECT_EQ(q.alpha_mean, one.alpha_mean) << threads;
+    EXPECT_EQ(q.beta_min, one.beta_min) << threads;
+    EXPECT_EQ(q.beta_mean, one.beta_mean) << threads;
+    EXPECT_EQ(q.angle_min, one.angle_min) << threads;
+    EXPECT_EQ(q.angle_max, one.angle_max) << threads;
+    EXPECT_EQ(q.alpha_histogram, one.alpha_histogram) << threads;
+    EXPECT_EQ(q.beta_histogram, one.beta_histogram) << threads;
+    EXPECT_EQ(q.conformity_in_range, one.conformity_in_range) << threads;
+    EXPECT_EQ(q.conformity_mean, one.conformity_mean) << threads;
+    EXPECT_EQ(q.conformity_min, one.conformity_min) << threads;
+    EXPECT_EQ(q.conformity_max, one.conformity_max) << threads;
+  }
+}
+
 }  // namespace
 }  // namespace frontmesh
