@@ -61,11 +61,13 @@ class HalfEdgeMesh {
   // circle of (a, b, c) (exact in-circle test).
   bool locally_delaunay(std::uint32_t e) const;
   // Lawson's flips until every edge is locally Delaunay; edges without a twin never flip.
-  // Returns the number of flips.
-  std::size_t make_delaunay();
+  // Returns the number of flips. The edges are tested on up to `threads` threads (0 = all
+  // cores); the result does not depend on the count.
+  std::size_t make_delaunay(int threads = 1);
   // The same, starting from the edges of the stars of the given vertices only (after moving
-  // them: a move can only spoil the edges of the moved vertex's star).
-  std::size_t make_delaunay_around(const std::vector<std::uint32_t>& vertices);
+  // them: a move can only spoil the edges of the moved vertex's star). When they are more than
+  // an eighth of the vertices, every edge is tested instead (make_delaunay).
+  std::size_t make_delaunay_around(const std::vector<std::uint32_t>& vertices, int threads = 1);
 
   // Calls f(e) for every outgoing half-edge of v, counter-clockwise.
   template <class F>

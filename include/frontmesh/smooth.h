@@ -1,7 +1,8 @@
 // frontmesh smooth: stage (4) of the pipeline, Laplacian smoothing with Delaunay flips.
 //
 // A sweep visits the interior vertices in order and moves each towards the centroid of its
-// neighbours (Gauss-Seidel). A move is taken whole if no triangle of the vertex's star inverts
+// neighbours (Gauss-Seidel; on large meshes block by block, in an order of the blocks that lets
+// threads share a pass). A move is taken whole if no triangle of the vertex's star inverts
 // (exact orient2d) and the star's worst alpha does not drop; otherwise half of it is tried, then
 // a quarter, else the vertex stays. After each sweep Lawson's flips restore the Delaunay property
 // (edges without a twin, the boundary, never flip). Boundary vertices never move.
@@ -38,6 +39,9 @@ struct SmoothOptions {
   double settle_distance = 0.01;
   double optimisation_threshold = 0.85;
   const RunMonitor* monitor = nullptr;  // polled per vertex (--time-limit)
+  // Threads for the passes (0 = all cores). Blocks of vertices that share no edge move at once,
+  // so the mesh is the same for every count (smooth.cpp, Passes).
+  int threads = 1;
 };
 
 struct SmoothStats {

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/parallel.h"
 #include "frontmesh/predicates.h"
 #include "mesh/edge_order.h"
 
@@ -110,16 +111,27 @@ bool HalfEdgeMesh::locally_delaunay(std::uint32_t e) const {
   return in_circle(a, b, c, d) != Sign::positive;
 }
 
-std::size_t HalfEdgeMesh::make_delaunay() {
-  // Only the edges that fail start the flips (usually few or none: no memory per edge).
+std::size_t HalfEdgeMesh::make_delaunay(int threads) {
+  // Only the edges that fail start the flips (usually few or none). The tests read the mesh
+  // only, so chunks of edges are tested on threads; the failing edges are then flipped in edge
+  // order, the same whatever the number of threads.
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  const std::size_t chunks = detail::chunk_count(origin_.size(), kChunk);
+  std::vector<std::vector<std::uint32_t>> failing(chunks);
+  detail::for_chunks(chunks, detail::worker_count(threads, chunks), [&](std::size_t c, std::size_t) {
+    std::uint32_t last = static_cast<std::uint32_t>(std::min(origin_.size(), (c + 1) * kChunk));
+    for (std::uint32_t e = static_cast<std::uint32_t>(c * kChunk); e < last; ++e) {
+      if (twin_[e] != kNone && e < twin_[e] && !locally_delaunay(e)) failing[c].push_back(e);
+    }
+  });
   std::vector<std::uint32_t> stack;
-  for (std::uint32_t e = 0; e < origin_.size(); ++e) {
-    if (twin_[e] != kNone && e < twin_[e] && !locally_delaunay(e)) stack.push_back(e);
-  }
+  for (const std::vector<std::uint32_t>& f : failing) stack.insert(stack.end(), f.begin(), f.end());
   return lawson(stack);
 }
 
-std::size_t HalfEdgeMesh::make_delaunay_around(const std::vector<std::uint32_t>& vertices) {
+std::size_t HalfEdgeMesh::make_delaunay_around(const std::vector<std::uint32_t>& vertices, int threads) {
+  // Many vertices: every edge is tested, in memory order (faster than the stars' edges then).
+  if (8 * vertices.size() > vertex_count()) return make_delaunay(threads);
   // Each edge once: neighbouring stars share their spokes and rims. An edge is marked on its
   // smaller half-edge.
   std::vector<std::uint8_t> queued(origin_.size(), 0);

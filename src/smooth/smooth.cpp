@@ -18,6 +18,8 @@
 #include "frontmesh/quality.h"
 #include "frontmesh/sizing.h"
 
+#include "core/parallel.h"
+
 namespace frontmesh {
 
 namespace {
@@ -211,44 +213,127 @@ bool interior(const HalfEdgeMesh& mesh, std::uint32_t v) {
   return !mesh.on_boundary(v) && mesh.outgoing(v) != kNone;
 }
 
+// What the visits of one block of a pass did: the vertices moved (increasing), and counts.
+struct Tally {
+  std::vector<std::uint32_t> moved;
+  std::size_t moves = 0, reduced = 0, skipped = 0, ascended = 0;
+};
+
+// Runs the passes of the smoothing over a list of active vertices, on threads.
+//
+// The vertices are cut into blocks of kBlock consecutive ids (the points are in Hilbert order, so
+// a block is a compact patch of the mesh), and the blocks are coloured greedily in id order so
+// that no edge of the mesh joins two blocks of one colour. A pass visits the colours in turn; the
+// blocks of one colour at once, each block's active vertices in increasing order (Gauss-Seidel).
+// A visit moves only its vertex and reads only the vertex's star, so the blocks of a colour do
+// not see each other: the pass gives the same mesh whatever the number of threads. A mesh of one
+// block is visited in plain increasing order. Flips add edges, so after them (mesh_changed) the
+// colouring is made again before the next pass.
+class Passes {
+ public:
+  static constexpr std::uint32_t kBlock = 4096;
+
+  Passes(const HalfEdgeMesh& mesh, const SmoothOptions& options) : mesh_(mesh), options_(options) {}
+
+  void mesh_changed() { coloured_ = false; }
+
+  // visit(v, star, size, tally) for every v of `active` (increasing); the tallies combined in
+  // vertex order. size is the options' size field or the thread's copy of it.
+  template <class Visit>
+  Tally run(const std::vector<std::uint32_t>& active, std::size_t passes_done, Visit&& visit) {
+    if (!coloured_) colour_blocks();
+    // The runs of `active` that fall in one block each, and those runs by colour.
+    std::vector<Range> blocks;
+    for (std::size_t i = 0; i < active.size();) {
+      std::size_t j = i + 1;
+      while (j < active.size() && active[j] / kBlock == active[i] / kBlock) ++j;
+      blocks.push_back({i, j});
+      i = j;
+    }
+    std::vector<std::vector<std::uint32_t>> groups(colours_);
+    for (std::uint32_t k = 0; k < blocks.size(); ++k) groups[colour_[active[blocks[k].begin] / kBlock]].push_back(k);
+
+    std::vector<Tally> tallies(blocks.size());
+    const std::size_t workers = detail::worker_count(options_.threads, blocks.size());
+    std::vector<RunMonitor> monitors;
+    std::vector<SizeField> sizes;
+    if (workers > 1) {
+      if (options_.monitor) monitors.assign(workers - 1, options_.monitor->without_progress());
+      if (options_.size) sizes.assign(workers - 1, *options_.size);
+    }
+    auto visit_block = [&](std::size_t k, std::size_t worker) {
+      const RunMonitor* monitor = worker == 0 || monitors.empty() ? options_.monitor : &monitors[worker - 1];
+      const SizeField* size = worker == 0 || sizes.empty() ? options_.size : &sizes[worker - 1];
+      Star star;
+      for (std::size_t i = blocks[k].begin; i < blocks[k].end; ++i) {
+        if (monitor) monitor->poll("smoothing (sweeps and passes done)", passes_done);
+        visit(active[i], star, size, tallies[k]);
+      }
+    };
+    for (const std::vector<std::uint32_t>& group : groups) {
+      detail::for_chunks(group.size(), workers,
+                         [&](std::size_t g, std::size_t worker) { visit_block(group[g], worker); });
+    }
+    Tally all;
+    for (Tally& t : tallies) {
+      all.moved.insert(all.moved.end(), t.moved.begin(), t.moved.end());
+      all.moves += t.moves;
+      all.reduced += t.reduced;
+      all.skipped += t.skipped;
+      all.ascended += t.ascended;
+    }
+    return all;
+  }
+
+ private:
+  struct Range {
+    std::size_t begin, end;  // into the active list
+  };
+
+  // colour_[block]: greedy in block order over the blocks joined by an edge of the mesh.
+  void colour_blocks() {
+    const std::size_t count = (mesh_.vertex_count() + kBlock - 1) / kBlock;
+    std::vector<std::vector<std::uint32_t>> lower(count);  // the lower blocks joined to each block
+    for (std::uint32_t e = 0; e < 3 * mesh_.triangle_count(); ++e) {
+      std::uint32_t a = mesh_.origin(e) / kBlock, b = mesh_.target(e) / kBlock;
+      if (a == b) continue;
+      std::vector<std::uint32_t>& l = lower[std::max(a, b)];
+      if (std::find(l.begin(), l.end(), std::min(a, b)) == l.end()) l.push_back(std::min(a, b));
+    }
+    colour_.assign(count, 0);
+    colours_ = count > 0 ? 1 : 0;
+    std::vector<std::uint8_t> used;
+    for (std::size_t block = 0; block < count; ++block) {
+      used.assign(colours_ + 1, 0);
+      for (std::uint32_t b : lower[block]) used[colour_[b]] = 1;
+      std::uint32_t c = 0;
+      while (used[c]) ++c;
+      colour_[block] = c;
+      colours_ = std::max<std::size_t>(colours_, c + 1);
+    }
+    coloured_ = true;
+  }
+
+  const HalfEdgeMesh& mesh_;
+  const SmoothOptions& options_;
+  bool coloured_ = false;
+  std::vector<std::uint32_t> colour_;  // by block
+  std::size_t colours_ = 0;
+};
+
 }  // namespace
 
 SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   SmoothStats stats;
-  Star star;
+  Passes passes(mesh, options);
   std::size_t passes_done = 0;
   std::vector<std::uint32_t> moved;  // vertices moved in the current pass
   auto flip_around_moved = [&] {
-    if (options.delaunay_flips && !moved.empty()) stats.flips += mesh.make_delaunay_around(moved);
+    if (!options.delaunay_flips || moved.empty()) return;
+    std::size_t flips = mesh.make_delaunay_around(moved, options.threads);
+    stats.flips += flips;
+    if (flips > 0) passes.mesh_changed();
   };
-  for (int sweep = 0; sweep < options.sweeps; ++sweep) {
-    moved.clear();
-    for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-      if (options.monitor) options.monitor->poll("smoothing (sweeps and passes done)", passes_done);
-      if (!interior(mesh, v) || !star.gather(mesh, v)) continue;
-      Vec2 old = mesh.point(v);
-      Vec2 target = smoothing_target(star, old, options.target, options.size);
-      double before = star.worst(old);
-      bool done = false;
-      for (double step : {1.0, 0.5, 0.25}) {
-        Vec2 p = old + step * (target - old);
-        double after = star.worst(p);
-        if (after >= before && after > 0.0) {
-          mesh.move(v, p);
-          moved.push_back(v);
-          ++(step == 1.0 ? stats.moves : stats.reduced);
-          done = true;
-          break;
-        }
-      }
-      if (!done) ++stats.skipped;
-    }
-    flip_around_moved();
-    ++stats.sweeps;
-    ++passes_done;
-  }
-  if (options.sweeps <= 0) return stats;
-
   // The later passes revisit only the vertices next to a vertex that moved in the pass before
   // (the others' stars did not change); the first looks at all of them.
   std::vector<std::uint32_t> active, next_active;
@@ -276,13 +361,39 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
     active.swap(next_active);
   };
 
+  if (options.sweeps > 0) all_interior();
+  for (int sweep = 0; sweep < options.sweeps; ++sweep) {
+    Tally t = passes.run(active, passes_done, [&](std::uint32_t v, Star& star, const SizeField* size, Tally& out) {
+      if (!star.gather(mesh, v)) return;
+      Vec2 old = mesh.point(v);
+      Vec2 target = smoothing_target(star, old, options.target, size);
+      double before = star.worst(old);
+      for (double step : {1.0, 0.5, 0.25}) {
+        Vec2 p = old + step * (target - old);
+        double after = star.worst(p);
+        if (after >= before && after > 0.0) {
+          mesh.move(v, p);
+          out.moved.push_back(v);
+          ++(step == 1.0 ? out.moves : out.reduced);
+          return;
+        }
+      }
+      ++out.skipped;
+    });
+    moved.swap(t.moved);
+    stats.moves += t.moves;
+    stats.reduced += t.reduced;
+    stats.skipped += t.skipped;
+    flip_around_moved();
+    ++stats.sweeps;
+    ++passes_done;
+  }
+  if (options.sweeps <= 0) return stats;
+
   all_interior();
   for (int pass = 0; pass < options.ascent_passes && !active.empty(); ++pass) {
-    moved.clear();
-    std::size_t ascended = 0;
-    for (std::uint32_t v : active) {
-      if (options.monitor) options.monitor->poll("smoothing (sweeps and passes done)", passes_done);
-      if (!star.gather(mesh, v)) continue;
+    Tally t = passes.run(active, passes_done, [&](std::uint32_t v, Star& star, const SizeField*, Tally& out) {
+      if (!star.gather(mesh, v)) return;
       Vec2 p = mesh.point(v);
       double floor = std::min(star.worst(p), options.optimisation_threshold);
       Vec2 q = ascend(star, p, 4, floor);
@@ -290,11 +401,12 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
         mesh.move(v, q);
         // A move shorter than the settle distance changes the neighbours' optimum too little to
         // revisit them (nor to test flips around it).
-        if (distance(p, q) > options.settle_distance * star.shortest) moved.push_back(v);
-        ++ascended;
+        if (distance(p, q) > options.settle_distance * star.shortest) out.moved.push_back(v);
+        ++out.ascended;
       }
-    }
-    stats.ascended += ascended;
+    });
+    moved.swap(t.moved);
+    stats.ascended += t.ascended;
     ++passes_done;
     flip_around_moved();
     queue_neighbourhood_of_moved();
@@ -302,18 +414,17 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
 
   all_interior();
   for (int pass = 0; pass < options.optimisation_passes && !active.empty(); ++pass) {
-    moved.clear();
-    for (std::uint32_t v : active) {
-      if (options.monitor) options.monitor->poll("smoothing (sweeps and passes done)", passes_done);
-      if (!star.gather(mesh, v)) continue;
+    Tally t = passes.run(active, passes_done, [&](std::uint32_t v, Star& star, const SizeField*, Tally& out) {
+      if (!star.gather(mesh, v)) return;
       Vec2 p = mesh.point(v);
-      if (star.worst(p) >= options.optimisation_threshold) continue;
+      if (star.worst(p) >= options.optimisation_threshold) return;
       Vec2 q = lift_worst(star, p);
       if (!(q == p)) {
         mesh.move(v, q);
-        moved.push_back(v);
+        out.moved.push_back(v);
       }
-    }
+    });
+    moved.swap(t.moved);
     stats.optimised += moved.size();
     ++passes_done;
     flip_around_moved();
@@ -321,7 +432,7 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   }
   // The flips above start only around the moves longer than the settle distance; one scan of
   // every edge makes sure the result is Delaunay (it finds nothing to flip on the shared cases).
-  if (options.delaunay_flips) stats.flips += mesh.make_delaunay();
+  if (options.delaunay_flips) stats.flips += mesh.make_delaunay(options.threads);
   return stats;
 }
 

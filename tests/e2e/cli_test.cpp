@@ -202,6 +202,14 @@ TEST(Cli, ThreadsGiveTheSameBytes) {
   ASSERT_EQ(run_cli({input, "--threads", "2", "-q", "--binary", "-o", dir + "/two.msh"}).exit_code, 0);
   EXPECT_EQ(read_text(dir + "/one.msh"), read_text(dir + "/two.msh"));
   EXPECT_EQ(run_cli({input, "--threads", "-1"}).exit_code, 2);
+  // One surface of about 8,000 vertices: two blocks of the smoothing, which run on the threads.
+  std::string naca = testing::shared_case("naca0012_f5.geo");
+  for (const char* n : {"1", "3"}) {
+    ASSERT_EQ(run_cli({naca, "--size-factor", "0.25", "--threads", n, "-q", "--binary", "-o", dir + "/naca" + n + ".msh"})
+                  .exit_code,
+              0);
+  }
+  EXPECT_EQ(read_text(dir + "/naca1.msh"), read_text(dir + "/naca3.msh"));
 }
 
 }  // namespace

@@ -1,18 +1,23 @@
 // The library's private data structures that the speed work rests on: the linear edge grouping,
 // the quadtree's queries (superset of every item that meets the box, on graded trees and far from
-// the origin), the front's reuse of segment ids, and the Delaunay scan of the half-edge mesh.
+// the origin), the front's reuse of segment ids, the Delaunay scan of the half-edge mesh, and the
+// threads (chunked loops; smoothing and the Delaunay scan give the same mesh on any count).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "front/front_state.h"
 #include "front/spatial_index.h"
+#include "core/parallel.h"
 #include "frontmesh/halfedge.h"
+#include "frontmesh/smooth.h"
 #include "mesh/edge_order.h"
 
 namespace frontmesh {
@@ -28,6 +33,14 @@ TEST(EdgeOrder, SameOrderAsSortingTheKeys) {
     for (std::size_t i = 0; i + 2 < edges.size(); i += 5) {
       edges[i + 1] = {edges[i].second, edges[i].first};
       if (i % 3 == 0) edges[i + 2] = edges[i];
+    }
+    // A fan: vertex 0 in more edges than the insertion sort takes (> 32 in its bucket), with
+    // repeated keys in both directions.
+    if (vertices >= 40) {
+      for (std::uint32_t k = 0; k < 60; ++k) {
+        std::uint32_t v = 1 + (k * 7) % 31;
+        edges.push_back(k % 2 ? std::pair{0u, v} : std::pair{v, 0u});
+      }
     }
     std::vector<std::uint32_t> got;
     std::vector<std::size_t> group_starts;
@@ -163,6 +176,89 @@ TEST(HalfEdgeMesh, DelaunayScanFlipsOnlyWhatFails) {
   EXPECT_EQ(mesh.make_delaunay(), 0u);
   for (std::uint32_t e = 0; e < 9; ++e) EXPECT_TRUE(mesh.locally_delaunay(e)) << "half-edge " << e;
   mesh.check();
+}
+
+// A jittered grid of n x n vertices split into triangles along alternating diagonals (many of
+// them not Delaunay).
+HalfEdgeMesh jittered_grid(std::uint32_t n, double jitter) {
+  std::vector<Vec2> points;
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> shift(-jitter, jitter);
+  for (std::uint32_t j = 0; j < n; ++j) {
+    for (std::uint32_t i = 0; i < n; ++i) {
+      bool edge = i == 0 || j == 0 || i + 1 == n || j + 1 == n;
+      points.push_back({i + (edge ? 0.0 : shift(random)), j + (edge ? 0.0 : shift(random))});
+    }
+  }
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  for (std::uint32_t j = 0; j + 1 < n; ++j) {
+    for (std::uint32_t i = 0; i + 1 < n; ++i) {
+      std::uint32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+      if ((i + j) % 2) {
+        triangles.push_back({a, b, d});
+        triangles.push_back({a, d, c});
+      } else {
+        triangles.push_back({a, b, c});
+        triangles.push_back({b, d, c});
+      }
+    }
+  }
+  return HalfEdgeMesh(std::move(points), triangles);
+}
+
+// The edge tests run in chunks on threads; the flips, in edge order, do not depend on the count.
+TEST(HalfEdgeMesh, DelaunayScanGivesTheSameMeshOnThreads) {
+  HalfEdgeMesh reference = jittered_grid(200, 0.3);  // 237,606 half-edges: several chunks
+  std::size_t flips = reference.make_delaunay(1);
+  EXPECT_GT(flips, 1000u);
+  for (std::uint32_t e = 0; e < 3 * reference.triangle_count(); ++e) ASSERT_TRUE(reference.locally_delaunay(e)) << e;
+  for (int threads : {2, 3, 0}) {
+    HalfEdgeMesh mesh = jittered_grid(200, 0.3);
+    EXPECT_EQ(mesh.make_delaunay(threads), flips) << threads;
+    EXPECT_EQ(mesh.triangles(), reference.triangles()) << threads;
+  }
+}
+
+// Smoothing moves blocks of vertices that share no edge at once: the same mesh on any number of
+// threads. 25,600 vertices make seven blocks.
+TEST(Smooth, SameMeshWhateverTheThreadCount) {
+  HalfEdgeMesh reference = jittered_grid(160, 0.35);
+  SmoothOptions options;
+  options.threads = 1;
+  SmoothStats stats = smooth(reference, options);
+  EXPECT_GT(stats.moves, 10000u);
+  EXPECT_GT(stats.ascended, 1000u);
+  reference.check();
+  for (std::uint32_t e = 0; e < 3 * reference.triangle_count(); ++e) ASSERT_TRUE(reference.locally_delaunay(e)) << e;
+  for (int threads : {2, 3, 0}) {
+    HalfEdgeMesh mesh = jittered_grid(160, 0.35);
+    options.threads = threads;
+    SmoothStats s = smooth(mesh, options);
+    EXPECT_EQ(s.moves, stats.moves) << threads;
+    EXPECT_EQ(s.flips, stats.flips) << threads;
+    EXPECT_EQ(mesh.points(), reference.points()) << threads;
+    EXPECT_EQ(mesh.triangles(), reference.triangles()) << threads;
+  }
+}
+
+// for_chunks runs every chunk once and rethrows the error of the lowest chunk that failed.
+TEST(Parallel, EveryChunkOnceAndTheLowestErrorRethrown) {
+  for (std::size_t workers : {1u, 2u, 5u}) {
+    std::vector<int> runs(100, 0);
+    detail::for_chunks(runs.size(), workers, [&](std::size_t c, std::size_t worker) {
+      EXPECT_LT(worker, workers);
+      ++runs[c];
+    });
+    EXPECT_EQ(runs, std::vector<int>(100, 1)) << workers;
+    try {
+      detail::for_chunks(100, workers, [&](std::size_t c, std::size_t) {
+        if (c == 37 || c == 80) throw std::runtime_error(std::to_string(c));
+      });
+      ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "37") << workers;
+    }
+  }
 }
 
 }  // namespace
