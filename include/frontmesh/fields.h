@@ -22,8 +22,9 @@
 // it, never more than the input itself (extra point sources, such as curvature sizes on the
 // curves, add their cones). Curvature sizes (curvature_size): 2 pi R(u) / N.
 //
-// Invariants: fields are immutable once built (except MathEval's evaluation scratch, which makes
-// a field object unsafe to share between threads: clone() it per thread).
+// Invariants: fields are immutable once built, except for evaluation hints (the background
+// mesh's last triangle), which make a field object unsafe to share between threads: clone() it
+// per thread.
 #pragma once
 
 #include <array>

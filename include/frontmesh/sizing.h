@@ -16,7 +16,7 @@
 // error that names the point and the field.
 //
 // Fields are Gmsh's `Field[n]` objects. A SizeField owns its fields; copying clones them, so each
-// thread can own a copy (fields like MathEval keep evaluation state and are not thread-safe).
+// thread can own a copy (fields such as a background mesh keep a walk hint and are not thread-safe).
 #pragma once
 
 #include <array>
