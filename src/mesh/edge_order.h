@@ -10,65 +10,87 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace frontmesh::detail {
 
-// ends(i) returns the pair (a, b) of edge i, i < count.
-template <class Ends, class Group>
-void for_each_edge_group(std::size_t count, Ends&& ends, Group&& f) {
-  std::size_t buckets = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    auto [a, b] = ends(i);
-    buckets = std::max<std::size_t>(buckets, std::min(a, b) + std::size_t{1});
-  }
-  std::vector<std::uint32_t> start(buckets + 1, 0);
-  for (std::size_t i = 0; i < count; ++i) {
-    auto [a, b] = ends(i);
-    ++start[std::min(a, b) + 1];
-  }
-  for (std::size_t v = 0; v < buckets; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> order(count);
-  {
-    std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+// The counting sort behind for_each_edge_group: edge ids by their smaller end ("buckets"). Ranges
+// of buckets may be visited apart, from different threads at once (each sorts and reads only its
+// own part of the order). ends(i) returns the pair (a, b) of edge i, i < count.
+template <class Ends>
+class EdgeBuckets {
+ public:
+  EdgeBuckets(std::size_t count, Ends ends) : ends_(ends) {
+    std::size_t buckets = 0;
     for (std::size_t i = 0; i < count; ++i) {
-      auto [a, b] = ends(i);
-      order[cursor[std::min(a, b)]++] = static_cast<std::uint32_t>(i);
+      auto [a, b] = ends_(i);
+      buckets = std::max<std::size_t>(buckets, std::min(a, b) + std::size_t{1});
+    }
+    start_.assign(buckets + 1, 0);
+    for (std::size_t i = 0; i < count; ++i) {
+      auto [a, b] = ends_(i);
+      ++start_[std::min(a, b) + 1];
+    }
+    for (std::size_t v = 0; v < buckets; ++v) start_[v + 1] += start_[v];
+    order_.resize(count);
+    std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < count; ++i) {
+      auto [a, b] = ends_(i);
+      order_[cursor[std::min(a, b)]++] = static_cast<std::uint32_t>(i);
     }
   }
-  auto larger = [&](std::uint32_t e) {
-    auto [a, b] = ends(e);
-    return std::max(a, b);
-  };
-  for (std::size_t v = 0; v < buckets; ++v) {
-    const std::uint32_t* first = order.data() + start[v];
-    const std::uint32_t* last = order.data() + start[v + 1];
-    // Order the bucket on the larger end, ties by id. Buckets hold a few edges (a vertex's
-    // degree), sorted by insertion; std::stable_sort would allocate a buffer per bucket. Large
-    // ones (a fan) take std::sort on (larger end, id).
-    std::uint32_t* bucket = order.data() + start[v];
-    const std::size_t n = start[v + 1] - start[v];
-    if (n > 32) {
-      std::sort(bucket, bucket + n, [&](std::uint32_t x, std::uint32_t y) {
-        return std::pair(larger(x), x) < std::pair(larger(y), y);
-      });
-    } else {
-      for (std::size_t i = 1; i < n; ++i) {  // the ids come in increasing order: stable is enough
-        std::uint32_t e = bucket[i];
-        auto key = larger(e);
-        std::size_t j = i;
-        for (; j > 0 && larger(bucket[j - 1]) > key; --j) bucket[j] = bucket[j - 1];
-        bucket[j] = e;
+
+  std::size_t bucket_count() const { return start_.size() - 1; }
+
+  // f(first, last) for the groups of the buckets [first_bucket, last_bucket), in key order.
+  template <class Group>
+  void for_each_group(std::size_t first_bucket, std::size_t last_bucket, Group&& f) {
+    auto larger = [&](std::uint32_t e) {
+      auto [a, b] = ends_(e);
+      return std::max(a, b);
+    };
+    for (std::size_t v = first_bucket; v < last_bucket; ++v) {
+      std::uint32_t* bucket = order_.data() + start_[v];
+      const std::size_t n = start_[v + 1] - start_[v];
+      // Order the bucket on the larger end, ties by id. Buckets hold a few edges (a vertex's
+      // degree), sorted by insertion; std::stable_sort would allocate a buffer per bucket. Large
+      // ones (a fan) take std::sort on (larger end, id).
+      if (n > 32) {
+        std::sort(bucket, bucket + n, [&](std::uint32_t x, std::uint32_t y) {
+          return std::pair(larger(x), x) < std::pair(larger(y), y);
+        });
+      } else {
+        for (std::size_t i = 1; i < n; ++i) {  // the ids come in increasing order: stable is enough
+          std::uint32_t e = bucket[i];
+          auto key = larger(e);
+          std::size_t j = i;
+          for (; j > 0 && larger(bucket[j - 1]) > key; --j) bucket[j] = bucket[j - 1];
+          bucket[j] = e;
+        }
+      }
+      const std::uint32_t* first = bucket;
+      const std::uint32_t* last = bucket + n;
+      while (first != last) {
+        const std::uint32_t* end = first + 1;
+        while (end != last && larger(*end) == larger(*first)) ++end;
+        f(first, end);
+        first = end;
       }
     }
-    while (first != last) {
-      const std::uint32_t* end = first + 1;
-      while (end != last && larger(*end) == larger(*first)) ++end;
-      f(first, end);
-      first = end;
-    }
   }
+
+ private:
+  Ends ends_;
+  std::vector<std::uint32_t> start_;  // bucket v holds order_[start_[v], start_[v + 1])
+  std::vector<std::uint32_t> order_;
+};
+
+template <class Ends, class Group>
+void for_each_edge_group(std::size_t count, Ends&& ends, Group&& f) {
+  EdgeBuckets<std::decay_t<Ends>> buckets(count, ends);
+  buckets.for_each_group(0, buckets.bucket_count(), f);
 }
 
 }  // namespace frontmesh::detail

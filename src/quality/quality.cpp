@@ -59,7 +59,7 @@ std::vector<double> triangle_betas(const Mesh& mesh) {
 
 namespace {
 
-constexpr std::size_t kChunk = std::size_t{1} << 16;  // triangles or edges per parallel chunk
+constexpr std::size_t kChunk = std::size_t{1} << 16;  // triangles or vertices per parallel chunk
 
 // The part of a summary one chunk of triangles or edges contributes.
 struct Partial {
@@ -67,7 +67,7 @@ struct Partial {
   double alpha_min = INFINITY, beta_min = INFINITY, angle_min = INFINITY, angle_max = 0;
   std::array<std::size_t, kHistogramBins> alpha_histogram{}, beta_histogram{};
   double conformity_sum = 0, conformity_min = INFINITY, conformity_max = 0;
-  std::size_t in_range = 0;
+  std::size_t in_range = 0, edges = 0;
 };
 
 int bin(double v) { return std::clamp(static_cast<int>(v * kHistogramBins), 0, kHistogramBins - 1); }
@@ -96,23 +96,19 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size, int thre
   q.triangles = mesh.triangles.size();
   q.nodes = mesh.points.size();
   // Unique undirected edges of the triangles (or the line elements of a 1D mesh), in increasing
-  // order of their key (min, max): the first edge of each group.
+  // order of their key (min, max): the first edge of each group. The buckets (by smaller end) are
+  // visited in chunks of kChunk vertices.
   auto ends = [&mesh](std::size_t e) {
     if (mesh.triangles.empty()) return std::pair<std::uint32_t, std::uint32_t>{mesh.edges[e][0], mesh.edges[e][1]};
     const auto& t = mesh.triangles[e / 3];
     return std::pair<std::uint32_t, std::uint32_t>{t[e % 3], t[(e + 1) % 3]};
   };
   const bool conformity = size != nullptr;
-  std::vector<std::uint32_t> unique_edges;
-  detail::for_each_edge_group(mesh.triangles.empty() ? mesh.edges.size() : 3 * mesh.triangles.size(), ends,
-                              [&](const std::uint32_t* first, const std::uint32_t*) {
-                                ++q.edges;
-                                if (conformity) unique_edges.push_back(*first);
-                              });
+  detail::EdgeBuckets buckets(mesh.triangles.empty() ? mesh.edges.size() : 3 * mesh.triangles.size(), ends);
 
-  // Chunks of triangles, then chunks of edges, each summed on its own and combined in order.
+  // Chunks of triangles, then chunks of buckets, each summed on its own and combined in order.
   const std::size_t triangle_chunks = detail::chunk_count(q.triangles, kChunk);
-  const std::size_t chunks = triangle_chunks + detail::chunk_count(unique_edges.size(), kChunk);
+  const std::size_t chunks = triangle_chunks + detail::chunk_count(buckets.bucket_count(), kChunk);
   std::vector<Partial> partial(chunks);
   const std::size_t workers = detail::worker_count(threads, chunks);
   std::vector<SizeField> copies;  // worker w > 0 evaluates copies[w - 1] (fields are not shared)
@@ -124,17 +120,20 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size, int thre
       add_triangles(mesh, chunk * kChunk, std::min(q.triangles, (chunk + 1) * kChunk), p);
       return;
     }
-    const SizeField& field = worker == 0 ? *size : copies[worker - 1];
-    std::size_t first = (chunk - triangle_chunks) * kChunk, last = std::min(unique_edges.size(), first + kChunk);
-    for (std::size_t i = first; i < last; ++i) {
-      auto [u, v] = ends(unique_edges[i]);
-      Vec2 a = mesh.points[u], b = mesh.points[v];
-      double c = distance(a, b) / field(0.5 * (a + b));
-      p.conformity_sum += c;
-      p.in_range += (c >= lo && c <= hi) ? 1 : 0;
-      p.conformity_min = std::min(p.conformity_min, c);
-      p.conformity_max = std::max(p.conformity_max, c);
-    }
+    const SizeField* field = !conformity || worker == 0 ? size : &copies[worker - 1];
+    std::size_t first = (chunk - triangle_chunks) * kChunk;
+    buckets.for_each_group(first, std::min(buckets.bucket_count(), first + kChunk),
+                           [&](const std::uint32_t* group, const std::uint32_t*) {
+                             ++p.edges;
+                             if (!field) return;
+                             auto [u, v] = ends(*group);
+                             Vec2 a = mesh.points[u], b = mesh.points[v];
+                             double c = distance(a, b) / (*field)(0.5 * (a + b));
+                             p.conformity_sum += c;
+                             p.in_range += (c >= lo && c <= hi) ? 1 : 0;
+                             p.conformity_min = std::min(p.conformity_min, c);
+                             p.conformity_max = std::max(p.conformity_max, c);
+                           });
   });
 
   Partial all;
@@ -151,9 +150,11 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size, int thre
     }
     all.conformity_sum += p.conformity_sum;
     all.in_range += p.in_range;
+    all.edges += p.edges;
     all.conformity_min = std::min(all.conformity_min, p.conformity_min);
     all.conformity_max = std::max(all.conformity_max, p.conformity_max);
   }
+  q.edges = all.edges;
   q.alpha_histogram = all.alpha_histogram;
   q.beta_histogram = all.beta_histogram;
   if (q.triangles > 0) {
