@@ -37,7 +37,7 @@ struct Options {
   std::optional<std::string> size_expression;  // --size "EXPR": replaces the size specification
   std::shared_ptr<const Field> size_field;     // API (Python callables): replaces it too
   std::optional<std::string> size_from;        // --size-from FILE.msh: background mesh size, min'ed in
-  double gradation = -1.0;             // --gradation G: |grad h| <= G (0 = off, -1 = the default)
+  std::optional<double> gradation;     // --gradation G: |grad h| <= G (0 = off; none: kDefaultGradation)
   int threads = 0;                     // --threads N: surfaces meshed in parallel (0 = all cores)
   double max_elements = 200e6;         // --max-elements: refuse meshes predicted to be larger
   // Refuse, before meshing, a mesh whose predicted peak memory (predicted triangles times

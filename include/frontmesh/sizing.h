@@ -74,10 +74,10 @@ struct SizeOverrides {
   std::shared_ptr<const Field> field;     // API callables
   // Combined with the model's specification by min (as Gmsh's Min field would):
   std::optional<std::string> size_from;   // --size-from FILE.msh (background mesh, view "size")
-  double gradation = -1.0;                // --gradation G (0 = off, -1 = kDefaultGradation)
+  std::optional<double> gradation;        // --gradation G (0 = off; none: kDefaultGradation)
 };
 
-// The gradation used when SizeOverrides::gradation is -1: 0 (off). docs/sizing.md has the
+// The gradation used when SizeOverrides::gradation is not given: 0 (off). docs/sizing.md has the
 // measurements (0.3 raises alpha_min on the shared cases) and why it is not on by default.
 extern const double kDefaultGradation;
 

@@ -162,10 +162,10 @@ SizeField SizeField::from_model(const Model& model, const SizeOverrides& overrid
     }
   }
 
-  double g = overrides.gradation == -1.0 ? kDefaultGradation : overrides.gradation;
+  double g = overrides.gradation.value_or(kDefaultGradation);
   if (!(g >= 0.0) || !std::isfinite(g)) {
     throw InvalidSizeField(
-        fmt::format("the gradation must be a finite number >= 0 (0 = off), got {}", overrides.gradation),
+        fmt::format("the gradation must be a finite number >= 0 (0 = off), got {}", g),
         SourceLocation{"--gradation", 0, 0});
   }
   s.gradation_ = g;

@@ -286,6 +286,8 @@ TEST(SizeOptionsCli, SizeFromAndGradation) {
   auto negative = testing::run_cli({geo, "--gradation", "-1.5", "-o", dir + "/d.msh"});
   EXPECT_EQ(negative.exit_code, 2) << negative.err;
   EXPECT_NE(negative.err.find("gradation"), std::string::npos) << negative.err;
+  auto minus_one = testing::run_cli({geo, "--gradation", "-1", "-o", dir + "/d.msh"});  // no sentinel value
+  EXPECT_EQ(minus_one.exit_code, 2) << minus_one.err;
   auto off = testing::run_cli({geo, "--size-from", size, "--gradation", "0", "-o", dir + "/e.msh"});
   EXPECT_EQ(off.exit_code, 0) << off.err;
 }
