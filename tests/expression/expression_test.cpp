@@ -220,17 +220,27 @@ TEST(Expression, EveryFunctionMatchesMuparser) {
 }
 
 TEST(Expression, FoldedFunctionsMatchEvaluatedOnes) {
-  // Constant arguments are folded at compile time with the interpreter's own code.
+  // Constant arguments are folded at compile time. The folded value must be the evaluated one
+  // (which EveryFunctionMatchesMuparser checks against muparser): a fold that took another
+  // function, or the arguments in another order or number, fails here.
   for (const Function& f : kFunctions) {
-    if (f.arguments == -1) continue;
     for (double x : {0.3, -0.7, 2.5, 100.0})
       for (double y : {0.4, -1.5}) {
-        const std::string args = f.arguments == 1 ? fmt_double(x) : fmt_double(x) + "," + fmt_double(y);
-        const std::string folded = std::string(f.name) + "(" + args + ")";
-        const std::string variable = std::string(f.name) + (f.arguments == 1 ? "(x)" : "(x,y)");
-        const CompiledExpression e = CompiledExpression::compile(folded, kXyz);
-        ASSERT_TRUE(e.is_constant()) << folded;
-        EXPECT_TRUE(same(e.constant_value(), eval(variable, x, y))) << folded;
+        std::vector<std::pair<std::string, std::string>> forms;  // (folded arguments, variable ones)
+        if (f.arguments == 1) forms = {{fmt_double(x), "x"}};
+        if (f.arguments == 2) forms = {{fmt_double(x) + "," + fmt_double(y), "x,y"}};
+        if (f.arguments == -1) {
+          forms = {{fmt_double(x), "x"},
+                   {fmt_double(x) + "," + fmt_double(y), "x,y"},
+                   {fmt_double(y) + ",2.5," + fmt_double(x), "y,2.5,x"},
+                   {fmt_double(x) + "," + fmt_double(y) + ",-3," + fmt_double(x), "x,y,-3,x"}};
+        }
+        for (const auto& [constant, variable] : forms) {
+          const std::string folded = std::string(f.name) + "(" + constant + ")";
+          const CompiledExpression e = CompiledExpression::compile(folded, kXyz);
+          ASSERT_TRUE(e.is_constant()) << folded;
+          EXPECT_TRUE(same(e.constant_value(), eval(std::string(f.name) + "(" + variable + ")", x, y))) << folded;
+        }
       }
   }
 }
