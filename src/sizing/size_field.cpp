@@ -147,8 +147,18 @@ SizeField SizeField::from_model(const Model& model, const SizeOverrides& overrid
   s.fallback_ = diagonal > 0.0 ? diagonal : 1.0;
   s.domain_ = model.bbox();
 
+  double g = overrides.gradation.value_or(kDefaultGradation);
+  if (!(g >= 0.0) || !std::isfinite(g)) {
+    throw InvalidSizeField(
+        fmt::format("the gradation must be a finite number >= 0 (0 = off), got {}", g),
+        SourceLocation{"--gradation", 0, 0});
+  }
+  s.gradation_ = g;
+
   s.from_curvature_ = model.size.from_curvature;
-  if (s.from_curvature_ > 0) {
+  // The curvature samples are the gradation's point sources (on the curves themselves the
+  // size takes curvature_size directly): only a graded field needs them.
+  if (s.from_curvature_ > 0 && s.gradation_ > 0.0) {
     for (const Curve& c : model.curves()) {
       if (c.kind() == CurveKind::line) continue;
       const std::vector<double>& breaks = c.breaks();
@@ -162,13 +172,6 @@ SizeField SizeField::from_model(const Model& model, const SizeOverrides& overrid
     }
   }
 
-  double g = overrides.gradation.value_or(kDefaultGradation);
-  if (!(g >= 0.0) || !std::isfinite(g)) {
-    throw InvalidSizeField(
-        fmt::format("the gradation must be a finite number >= 0 (0 = off), got {}", g),
-        SourceLocation{"--gradation", 0, 0});
-  }
-  s.gradation_ = g;
   // With point sizes to extend inside, the mesher sets the extension next, and the grading is
   // done then, once, over all the sources (the boundary sizes are then not graded).
   if (s.gradation_ > 0.0 && !s.needs_boundary_extension()) s.grade();
