@@ -259,7 +259,8 @@ class Passes {
     std::vector<SizeField> sizes;
     if (workers > 1) {
       if (options_.monitor) monitors.assign(workers - 1, options_.monitor->without_progress());
-      if (options_.size) sizes.assign(workers - 1, *options_.size);
+      // Only the cvt target evaluates the size (a field may not be shared between threads).
+      if (options_.size && options_.target == SmoothTarget::cvt) sizes.assign(workers - 1, *options_.size);
     }
     auto visit_block = [&](std::size_t k, std::size_t worker) {
       const RunMonitor* monitor = worker == 0 || monitors.empty() ? options_.monitor : &monitors[worker - 1];
