@@ -84,3 +84,22 @@ def test_gmsh_opens_and_counts_match(outputs, case, variant):
             assert g["members"][(dim, tag)] == entities
         for tag in (10, 11):
             assert g["group_lines"][tag] == int((ours["segment_markers"] == tag).sum())
+
+
+def test_threshold_example_has_about_gmshs_triangle_count(cli, tmp_path):
+    """examples/threshold.geo (Distance + Threshold fields): frontmesh's triangle count is within
+    10% of the count Debian's Gmsh makes of the same file in this run (docs/sizing.md)."""
+    geo = helpers.REPO / "examples" / "threshold.geo"
+    gmsh.initialize()
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(str(geo))
+        gmsh.model.mesh.generate(2)
+        _, tags, _ = gmsh.model.mesh.getElements(2)
+        gmsh_triangles = sum(len(t) for t in tags)
+    finally:
+        gmsh.finalize()
+    result = helpers.run_cli(cli, geo, "-o", tmp_path / "threshold.msh")
+    ours, _ = helpers.summary_counts(result.stderr)
+    assert gmsh_triangles > 1000
+    assert 0.9 * gmsh_triangles < ours < 1.1 * gmsh_triangles, (ours, gmsh_triangles)

@@ -299,9 +299,10 @@ TEST(ThresholdExample, Conformity) {
   MeshResult result = mesh(model);
   QualitySummary q = measure_quality(result.mesh, &result.size);
   EXPECT_GE(q.conformity_in_range, 0.97);
-  // Gmsh 4.8.4 makes 4390 triangles of this file (docs/sizing.md): within 10%.
-  EXPECT_GT(q.triangles, 0.9 * 4390);
-  EXPECT_LT(q.triangles, 1.1 * 4390);
+  // As many triangles as the field asks for: within 10% of the prediction, the integral of
+  // dA / (sqrt(3)/4 rho^2). (tests/python/test_gmsh_reads.py compares the count with Gmsh's.)
+  EXPECT_GT(q.triangles, 0.9 * result.stats.predicted_triangles);
+  EXPECT_LT(q.triangles, 1.1 * result.stats.predicted_triangles);
 }
 
 }  // namespace
