@@ -10,6 +10,7 @@
 
 #include "frontmesh/predicates.h"
 #include "geometry/quadrature.h"
+#include "geometry/validate_grid.h"
 
 namespace frontmesh {
 
@@ -198,49 +199,30 @@ BoundaryMesh discretize_boundary(const Model& model, const SizeField& size, cons
 namespace {
 
 // Curves (indices in model order) with a segment that meets a segment it shares no node with:
-// the polylines of the loops must be simple and disjoint, as the curves are. A uniform grid of
-// about the mean segment length finds the candidate pairs; the test is exact.
+// the polylines of the loops must be simple and disjoint, as the curves are. The broad phase of
+// validate() (validation::overlapping_pairs) finds the candidate pairs; the test is exact.
 std::set<std::size_t> curves_with_meeting_segments(const BoundaryMesh& mesh) {
   struct Segment {
     std::uint32_t a, b;
     std::size_t curve;
   };
   std::vector<Segment> segments;
-  BBox box;
-  double length = 0.0;
+  std::vector<validation::BoxedSegment> boxed;
   for (std::size_t i = 0; i < mesh.curves.size(); ++i) {
     const CurveDiscretization& d = mesh.curves[i];
     for (std::size_t k = 0; k + 1 < d.nodes.size(); ++k) {
       segments.push_back({d.nodes[k], d.nodes[k + 1], i});
-      length += norm(mesh.nodes[d.nodes[k + 1]] - mesh.nodes[d.nodes[k]]);
+      boxed.push_back({mesh.nodes[d.nodes[k]], mesh.nodes[d.nodes[k + 1]]});
     }
   }
-  for (Vec2 p : mesh.nodes) box.add(p);
   std::set<std::size_t> bad;
-  if (segments.size() < 2) return bad;
-  double cell = std::max(length / static_cast<double>(segments.size()),
-                         1e-9 * std::max(box.width(), box.height()));
-  if (!(cell > 0.0)) return bad;
-  auto column = [&](double x) { return static_cast<std::int64_t>(std::floor((x - box.lo.x) / cell)); };
-  auto row = [&](double y) { return static_cast<std::int64_t>(std::floor((y - box.lo.y) / cell)); };
-  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::uint32_t>> grid;
-  for (std::uint32_t s = 0; s < segments.size(); ++s) {
-    Vec2 p = mesh.nodes[segments[s].a], q = mesh.nodes[segments[s].b];
-    for (std::int64_t i = column(std::min(p.x, q.x)); i <= column(std::max(p.x, q.x)); ++i) {
-      for (std::int64_t j = row(std::min(p.y, q.y)); j <= row(std::max(p.y, q.y)); ++j) grid[{i, j}].push_back(s);
-    }
-  }
-  for (const auto& [key, ids] : grid) {
-    for (std::size_t x = 0; x < ids.size(); ++x) {
-      for (std::size_t y = x + 1; y < ids.size(); ++y) {
-        const Segment& s = segments[ids[x]];
-        const Segment& t = segments[ids[y]];
-        if (s.a == t.a || s.a == t.b || s.b == t.a || s.b == t.b) continue;
-        if (segments_intersect(mesh.nodes[s.a], mesh.nodes[s.b], mesh.nodes[t.a], mesh.nodes[t.b])) {
-          bad.insert(s.curve);
-          bad.insert(t.curve);
-        }
-      }
+  for (auto [x, y] : validation::overlapping_pairs(boxed)) {
+    const Segment& s = segments[x];
+    const Segment& t = segments[y];
+    if (s.a == t.a || s.a == t.b || s.b == t.a || s.b == t.b) continue;
+    if (segments_intersect(mesh.nodes[s.a], mesh.nodes[s.b], mesh.nodes[t.a], mesh.nodes[t.b])) {
+      bad.insert(s.curve);
+      bad.insert(t.curve);
     }
   }
   return bad;
