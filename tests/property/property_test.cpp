@@ -170,7 +170,6 @@ TEST(RandomModels, GeoTextReproducesTheModel) {
 // lc of its control points.
 TEST(RandomDomainsFindings, PeriodicOuterLoopWithPointSizes) {
   RandomModelOptions options;
-  options.allow_point_sizes_on_periodic_outer_loop = true;
   for (std::uint64_t seed : kPeriodicOuterLoopSeeds) {
     EXPECT_EQ(mesh_problem(random_model(seed, options)), "") << "seed " << seed;
   }

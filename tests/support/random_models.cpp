@@ -334,14 +334,6 @@ struct SizeShape {
   bool point_sizes = false;
 };
 
-SizeShape draw_size_constant() {
-  SizeShape s;
-  s.name = "constant";
-  s.f = [](Vec2) { return 1.0; };
-  s.text = [](const std::string&, const std::string&) { return std::string("1"); };
-  return s;
-}
-
 SizeShape draw_size(Choices& c, const BBox& box, bool clamped) {
   const double theta = c.uniform(0, 2 * kPi), ct = std::cos(theta), st = std::sin(theta);
   // The range of the projection on the direction theta over the box.
@@ -630,14 +622,8 @@ static RandomModel draw_model(Choices& c, const RandomModelOptions& options, boo
   for (Vec2 p : samples.loops[0]) box.add(p);
 
   // Size: f scaled by s so that the predicted count lands in the target range.
+  // (A periodic outer loop with point sizes only, finding F2, is drawn like any other model.)
   SizeShape shape = draw_size(c, box, options.clamp_linear_sizes);
-  // A periodic BSpline has no end points, so point sizes do not reach it: as the outer loop it
-  // would get the fewest segments a loop may have (three chords cutting through the domain).
-  // Such models are the finding of RandomDomainsFindings.PeriodicOuterLoopWithPointSizes.
-  const bool outer_periodic = d.loops[0].size() == 1 && d.built[static_cast<std::size_t>(std::abs(d.loops[0][0]) - 1)].periodic();
-  for (int redraw = 0; outer_periodic && shape.point_sizes && !options.allow_point_sizes_on_periodic_outer_loop; ++redraw) {
-    shape = redraw < 8 ? draw_size(c, box, options.clamp_linear_sizes) : draw_size_constant();
-  }
   const double target = c.uniform(options.target_min, options.target_max);
   const double integral = inverse_square_integral(samples, box, shape.f);
   double s = std::sqrt(integral / (kEquilateral * target));

@@ -89,9 +89,6 @@ struct RandomModelOptions {
   // Linear sizes held constant outside the model's box (1 + (k-1) min(1, max(0, t))); without
   // it they fall to zero (and below) just outside the box, which the front's quadtree samples.
   bool clamp_linear_sizes = true;
-  // Point sizes when the outer loop is one periodic BSpline (which they do not reach; see
-  // random_models.cpp): off by default, on for the findings test.
-  bool allow_point_sizes_on_periodic_outer_loop = false;
 };
 
 struct RandomModel {
