@@ -85,10 +85,9 @@ class Advancer {
       if (options_.monitor) options_.monitor->poll("the advancing front (points placed)", stats_.points_added);
       ++stats_.steps;
       if (advance(s)) continue;
-      if (s >= attempts_.size()) attempts_.resize(front_.segment_capacity() * 2, 0);
-      if (++attempts_[s] < options_.max_attempts) {
+      if (int attempts = front_.failed_attempt(s); attempts < options_.max_attempts) {
         ++stats_.deferred;
-        front_.defer(s, 1.0 + 0.75 * attempts_[s]);
+        front_.defer(s, 1.0 + 0.75 * attempts);
       } else {
         ++stats_.set_aside;
       }
@@ -294,14 +293,9 @@ class Advancer {
   bool close_with(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint32_t x) {
     ++stats_.closed_with_existing;
     front_.remove(s);
-    fresh(front_.add_or_cancel(a, x));
-    fresh(front_.add_or_cancel(x, b));
+    front_.add_or_cancel(a, x);
+    front_.add_or_cancel(x, b);
     return true;
-  }
-
-  // A new segment (its id may have been a removed one's) has had no attempts yet.
-  void fresh(std::uint32_t s) {
-    if (s != kNone && s < attempts_.size()) attempts_[s] = 0;
   }
 
   // size_known: the size at p was evaluated without error already (SizeField::at_or_nan gave a
@@ -313,8 +307,8 @@ class Advancer {
     front_.point_added(x);
     ++stats_.points_added;
     front_.remove(s);
-    fresh(front_.add_or_cancel(a, x));
-    fresh(front_.add_or_cancel(x, b));
+    front_.add_or_cancel(a, x);
+    front_.add_or_cancel(x, b);
     return true;
   }
 
@@ -324,7 +318,6 @@ class Advancer {
   QuadIndex index_;
   FrontState front_;
   FrontStats stats_;
-  std::vector<std::uint8_t> attempts_;
   std::vector<std::pair<double, std::uint32_t>> candidates_;
   BBox near_box_;  // empty until the first step
   std::vector<NearPoint> near_points_;

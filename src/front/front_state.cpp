@@ -69,12 +69,14 @@ std::uint32_t FrontState::add(std::uint32_t a, std::uint32_t b) {
     a_[s] = a;
     b_[s] = b;
     alive_[s] = 1;
+    attempts_[s] = 0;
     out_next_[s] = in_next_[s] = bag_slot_[s] = kNone;
   } else {
     s = static_cast<std::uint32_t>(a_.size());
     a_.push_back(a);
     b_.push_back(b);
     alive_.push_back(1);
+    attempts_.push_back(0);
     out_next_.push_back(kNone);
     in_next_.push_back(kNone);
     bag_slot_.push_back(kNone);

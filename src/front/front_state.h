@@ -54,6 +54,12 @@ class FrontState {
   std::uint32_t next();
   // Puts a live segment back in the queue with a larger key (after a failed attempt).
   void defer(std::uint32_t s, double penalty);
+  // Counts a failed attempt at live segment s and returns the attempts so far (up to 255); a
+  // new segment, also one that takes a removed segment's id, starts at 0.
+  int failed_attempt(std::uint32_t s) {
+    if (attempts_[s] < 255) ++attempts_[s];
+    return attempts_[s];
+  }
 
   bool alive(std::uint32_t s) const { return alive_[s] != 0; }
   std::uint32_t a(std::uint32_t s) const { return a_[s]; }
@@ -80,6 +86,7 @@ class FrontState {
 
   std::vector<std::uint32_t> a_, b_;
   std::vector<std::uint8_t> alive_;
+  std::vector<std::uint8_t> attempts_;               // failed attempts, per segment
   std::vector<std::uint32_t> out_next_, in_next_;    // per segment
   std::vector<std::uint32_t> out_head_, in_head_;    // per point
   std::vector<std::uint32_t> degree_;                // live segments touching each point

@@ -1,7 +1,8 @@
 // The library's private data structures that the speed work rests on: the linear edge grouping,
 // the quadtree's queries (superset of every item that meets the box, on graded trees and far from
-// the origin), the front's reuse of segment ids, the Delaunay scan of the half-edge mesh, and the
-// threads (chunked loops; smoothing and the Delaunay scan give the same mesh on any count).
+// the origin), the front's reuse of segment ids (with their attempt counts), the Delaunay scan of
+// the half-edge mesh, and the threads (chunked loops; smoothing and the Delaunay scan give the
+// same mesh on any count).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -146,6 +147,11 @@ TEST(FrontState, RemovedSegmentIdsAreReusedExceptWithFifo) {
     std::vector<std::uint32_t> ids;
     for (std::uint32_t round = 0; round < 50; ++round) {
       for (std::uint32_t i = 0; i + 1 < points.size(); ++i) ids.push_back(front.add(i, i + 1));
+      for (std::uint32_t s : ids) {
+        // Every segment starts without failed attempts, also one with a reused id.
+        EXPECT_EQ(front.failed_attempt(s), 1) << "segment " << s << " round " << round;
+        EXPECT_EQ(front.failed_attempt(s), 2);
+      }
       for (std::uint32_t s : ids) front.remove(s);
       ids.clear();
       EXPECT_EQ(front.live_count(), 0u);
