@@ -19,6 +19,12 @@ const char* strategy_name(Strategy s) {
 
 namespace {
 
+// The index's leaves are at most this many times rho wide. A step's query box is about 2.5 rho
+// wide, so it meets about four leaves. Leaves of 2.5 rho made the stage about 15 % slower at a
+// million triangles (more leaves per query, more tree to descend); 8 rho was slower again (long
+// lists per leaf). The leaves decide only the speed, never the answers.
+constexpr double kLeafFactor = 4.0;
+
 BBox box_around(Vec2 p, double r) {
   BBox b;
   b.add({p.x - r, p.y - r});
@@ -69,7 +75,7 @@ class Advancer {
                  if (monitor) monitor->poll("the advancing front (spatial index)");
                  return size.at_or_nan(p);
                },
-               2.5),
+               kLeafFactor),
         front_(points_, index_, options.strategy, options.seed) {
     for (const std::vector<std::uint32_t>& loop : loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) front_.add(loop[i], loop[(i + 1) % loop.size()]);
@@ -179,15 +185,17 @@ class Advancer {
     near_box_ = box;
     near_points_.clear();
     near_segments_.clear();
-    index_.for_points(box, [&](std::uint32_t x) {
-      Vec2 px = points_[x];
-      if (box.contains(px)) near_points_.push_back({x, px});
-    });
-    index_.for_segments(box, [&](std::uint32_t t) {
-      if (!front_.alive(t)) return;
-      NearSegment near = near_segment(t);
-      if (near.meets(box)) near_segments_.push_back(near);
-    });
+    index_.for_points_and_segments(
+        box,
+        [&](std::uint32_t x) {
+          Vec2 px = points_[x];
+          if (box.contains(px)) near_points_.push_back({x, px});
+        },
+        [&](std::uint32_t t) {
+          if (!front_.alive(t)) return;
+          NearSegment near = near_segment(t);
+          if (near.meets(box)) near_segments_.push_back(near);
+        });
   }
 
   NearSegment near_segment(std::uint32_t t) const {

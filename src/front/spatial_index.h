@@ -60,6 +60,17 @@ class QuadIndex {
     });
   }
 
+  // Both in one descent: point(id) for every point that may lie in the box and segment(id) for
+  // every segment whose box may meet it (supersets, as above, from the leaves of the segment
+  // query, which include those of the point query).
+  template <class P, class S>
+  void for_points_and_segments(const BBox& box, P&& point, S&& segment) const {
+    visit(box, true, [&](std::uint32_t node) {
+      for (std::uint32_t id = nodes_[node].point_head; id != kNone; id = point_next_[id]) point(id);
+      for (std::uint32_t id = nodes_[node].segment_head; id != kNone; id = segment_next_[id]) segment(id);
+    });
+  }
+
  private:
   struct Node {
     std::uint32_t child = kNone;  // first of four children (SW, SE, NW, NE), or kNone for a leaf
