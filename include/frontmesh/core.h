@@ -49,9 +49,11 @@ struct BBox {
   Vec2 lo{INFINITY, INFINITY};
   Vec2 hi{-INFINITY, -INFINITY};
 
+  // A NaN coordinate is skipped, as std::fmin/fmax would; comparisons instead of those calls,
+  // which g++ does not inline without -ffast-math (a library call per coordinate).
   void add(Vec2 p) {
-    lo = {std::fmin(lo.x, p.x), std::fmin(lo.y, p.y)};
-    hi = {std::fmax(hi.x, p.x), std::fmax(hi.y, p.y)};
+    lo = {p.x < lo.x ? p.x : lo.x, p.y < lo.y ? p.y : lo.y};
+    hi = {p.x > hi.x ? p.x : hi.x, p.y > hi.y ? p.y : hi.y};
   }
   void add(const BBox& b) { add(b.lo); add(b.hi); }
   bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y); }

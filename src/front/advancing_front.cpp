@@ -56,8 +56,8 @@ struct NearSegment {
   std::uint32_t id, u, v;
   Vec2 pu, pv;
   bool meets(const BBox& box) const {
-    return !(std::fmax(pu.x, pv.x) < box.lo.x || std::fmin(pu.x, pv.x) > box.hi.x ||
-             std::fmax(pu.y, pv.y) < box.lo.y || std::fmin(pu.y, pv.y) > box.hi.y);
+    return !(std::max(pu.x, pv.x) < box.lo.x || std::min(pu.x, pv.x) > box.hi.x ||
+             std::max(pu.y, pv.y) < box.lo.y || std::min(pu.y, pv.y) > box.hi.y);
   }
 };
 

@@ -56,9 +56,12 @@ class TextBuffer {
 
   template <class T>
   TextBuffer& number(T v) {
-    char tmp[32];
-    auto result = std::to_chars(tmp, tmp + sizeof(tmp), v);
-    data_.insert(data_.end(), tmp, result.ptr);
+    // Formatted in place (32 characters hold any of these numbers). A copy from a local array
+    // made g++ 12's link-time optimizer warn about a bound it could not see (-Warray-bounds).
+    const std::size_t at = data_.size();
+    data_.resize(at + 32);
+    auto result = std::to_chars(data_.data() + at, data_.data() + at + 32, v);
+    data_.resize(static_cast<std::size_t>(result.ptr - data_.data()));
     maybe_flush();
     return *this;
   }

@@ -1,8 +1,8 @@
 // The library's private data structures that the speed work rests on: the linear edge grouping,
-// the quadtree's queries (superset of every item that meets the box, on graded trees and far from
-// the origin), the front's reuse of segment ids (with their attempt counts), the Delaunay scan of
-// the half-edge mesh, and the threads (chunked loops; smoothing and the Delaunay scan give the
-// same mesh on any count).
+// the bounding box, the quadtree's queries (superset of every item that meets the box, on graded
+// trees and far from the origin, alone and in one joint descent), the front's reuse of segment
+// ids (with their attempt counts), the Delaunay scan of the half-edge mesh, and the threads
+// (chunked loops; smoothing and the Delaunay scan give the same mesh on any count).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -111,6 +111,13 @@ void check_queries(Vec2 origin, double extent, std::uint64_t seed) {
     std::set<std::uint32_t> found_points, found_segments;
     index.for_points(q, [&](std::uint32_t id) { found_points.insert(id); });
     index.for_segments(q, [&](std::uint32_t id) { found_segments.insert(id); });
+    // The joint descent finds the same segments, and every point the point query finds.
+    std::set<std::uint32_t> joint_points, joint_segments;
+    index.for_points_and_segments(
+        q, [&](std::uint32_t id) { joint_points.insert(id); }, [&](std::uint32_t id) { joint_segments.insert(id); });
+    EXPECT_EQ(joint_segments, found_segments) << "query " << query;
+    EXPECT_TRUE(std::includes(joint_points.begin(), joint_points.end(), found_points.begin(), found_points.end()))
+        << "query " << query;
     for (std::uint32_t i = 0; i < points.size(); ++i) {
       if (!live[i]) {
         EXPECT_FALSE(found_points.count(i) || found_segments.count(i)) << "removed item " << i;
@@ -127,6 +134,25 @@ void check_queries(Vec2 origin, double extent, std::uint64_t seed) {
       }
     }
   }
+}
+
+TEST(BBox, AddGrowsTheBoxAndSkipsNaN) {
+  BBox box;
+  EXPECT_TRUE(box.empty());
+  box.add({std::nan(""), 1.0});
+  EXPECT_TRUE(box.empty());  // x is still unknown
+  EXPECT_EQ(box.lo.y, 1.0);
+  EXPECT_EQ(box.hi.y, 1.0);
+  box.add({2.0, std::nan("")});
+  box.add({-3.0, 5.0});
+  EXPECT_FALSE(box.empty());
+  EXPECT_EQ(box.lo.x, -3.0);
+  EXPECT_EQ(box.hi.x, 2.0);
+  EXPECT_EQ(box.lo.y, 1.0);
+  EXPECT_EQ(box.hi.y, 5.0);
+  box.add({0.5, 2.0});  // inside: nothing changes
+  EXPECT_EQ(box.width(), 5.0);
+  EXPECT_EQ(box.height(), 4.0);
 }
 
 TEST(QuadIndex, QueriesFindEverythingThatMeetsTheBox) { check_queries({0.0, 0.0}, 1.0, 1); }
