@@ -66,41 +66,38 @@ Json counts(const Mesh& mesh, const MeshStats& stats) {
     if (e.dim == 2) surfaces[e.tag];
   }
   // The triangles come in runs of one surface (the mesher writes each surface's in one run).
-  // When every surface has a single run, a node's distinct surfaces are counted with a stamp per
-  // node (the run it was last counted in); otherwise by sorting the (surface, node) pairs.
-  std::vector<std::pair<std::size_t, std::size_t>> runs;  // [begin, end) of each run
+  // The runs are visited surface by surface (in their order within a surface), so a node's
+  // distinct surfaces are counted with one stamp per node: the surface it was last counted for.
+  struct Run {
+    int surface;
+    std::size_t begin, end;
+  };
+  std::vector<Run> runs;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (runs.empty() || mesh.triangle_surface[t] != mesh.triangle_surface[t - 1]) runs.push_back({t, t});
-    runs.back().second = t + 1;
+    if (runs.empty() || mesh.triangle_surface[t] != mesh.triangle_surface[t - 1])
+      runs.push_back({mesh.triangle_surface[t], t, t});
+    runs.back().end = t + 1;
   }
-  std::map<int, std::size_t> runs_per_surface;
-  for (const auto& run : runs) ++runs_per_surface[mesh.triangle_surface[run.first]];
-  bool single_runs = std::all_of(runs_per_surface.begin(), runs_per_surface.end(),
-                                 [](const auto& entry) { return entry.second == 1; });
-  std::vector<std::uint32_t> stamp(single_runs ? mesh.points.size() : 0, kNone);
-  std::vector<std::pair<int, std::uint32_t>> corners;  // (surface, node), when not single runs
+  std::stable_sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.surface < b.surface; });
+  std::vector<std::uint32_t> stamp(mesh.points.size(), kNone);
+  std::uint32_t group = 0;  // counts the surfaces visited
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    int s = mesh.triangle_surface[runs[r].first];
-    Surface& info = surfaces[s];
-    for (std::size_t t = runs[r].first; t < runs[r].second; ++t) {
+    if (r > 0 && runs[r].surface != runs[r - 1].surface) ++group;
+    Surface& info = surfaces[runs[r].surface];
+    for (std::size_t t = runs[r].begin; t < runs[r].end; ++t) {
       ++info.triangles;
       const auto& tri = mesh.triangles[t];
       double alpha = triangle_alpha(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]);
       info.alpha_min = std::min(info.alpha_min, alpha);
       info.alpha_sum += alpha;
-      for (std::uint32_t v : mesh.triangles[t]) {
-        if (!single_runs) {
-          corners.emplace_back(s, v);
-        } else if (stamp[v] != r) {
-          stamp[v] = static_cast<std::uint32_t>(r);
+      for (std::uint32_t v : tri) {
+        if (stamp[v] != group) {
+          stamp[v] = group;
           ++info.nodes;
         }
       }
     }
   }
-  std::sort(corners.begin(), corners.end());
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-  for (const auto& corner : corners) ++surfaces[corner.first].nodes;
   Json per_surface = Json::array();
   for (const auto& [id, info] : surfaces) {
     Json s;

@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+#include <set>
+
 #include "frontmesh/quality.h"
 #include "io_test_util.h"
 
@@ -66,6 +69,33 @@ TEST(Report, KeysAndValuesOfTheNacaMesh) {
   EXPECT_EQ(r["size_conformity"]["max"], q.conformity_max);
   EXPECT_EQ(r["timings_seconds"]["total"], result.stats.seconds_total);
   EXPECT_GT(r["peak_rss_bytes"].get<std::uint64_t>(), 0u);
+}
+
+// A mesh whose surfaces come in interleaved runs (1, 2, 1): each surface's nodes are counted once,
+// and a node shared by two surfaces once for each.
+TEST(Report, NodesPerSurfaceWithInterleavedRuns) {
+  MeshResult result = io_test::naca_result(false);
+  Mesh& mesh = result.mesh;
+  const std::size_t n = mesh.triangles.size();
+  for (std::size_t t = n / 3; t < 2 * n / 3; ++t) mesh.triangle_surface[t] = 2;
+  std::map<int, std::set<std::uint32_t>> nodes;
+  std::map<int, std::size_t> triangles;
+  for (std::size_t t = 0; t < n; ++t) {
+    ++triangles[mesh.triangle_surface[t]];
+    for (std::uint32_t v : mesh.triangles[t]) nodes[mesh.triangle_surface[t]].insert(v);
+  }
+  ASSERT_EQ(nodes.size(), 2u);
+  std::size_t shared = 0;
+  for (std::uint32_t v : nodes[2]) shared += nodes[1].count(v);
+  ASSERT_GT(shared, 0u);
+  Json r = Json::parse(report_json(ReportInput(result, Options{})));
+  const Json& surfaces = r["counts"]["surfaces"];
+  ASSERT_EQ(surfaces.size(), 2u);
+  for (const Json& surface : surfaces) {
+    int id = surface["id"].get<int>();
+    EXPECT_EQ(surface["nodes"], nodes[id].size()) << "surface " << id;
+    EXPECT_EQ(surface["triangles"], triangles[id]) << "surface " << id;
+  }
 }
 
 TEST(Report, WithoutAnInputFileTheHashIsNull) {
