@@ -19,6 +19,10 @@ const char* strategy_name(Strategy s) {
 
 namespace {
 
+// The fixed point for the size at a new point stops when an iteration changes the size by less
+// than this fraction of it.
+constexpr double kSizeTolerance = 1e-3;
+
 // The index's leaves are at most this many times rho wide. A step's query box is about 2.5 rho
 // wide, so it meets about four leaves. Leaves of 2.5 rho made the stage about 15 % slower at a
 // million triangles (more leaves per query, more tree to descend); 8 rho was slower again (long
@@ -252,9 +256,12 @@ class Advancer {
       double at = size_.at_or_nan(mid + normal * (options_.size_sample_height * height));
       if (!std::isfinite(at)) break;
       double next = iteration == 0 ? at : 0.5 * (d + at);
-      bool fixed = next == d;  // the next iteration would compute the same again (constant rho)
+      // Converged: a change below kSizeTolerance d moves the point by less than that fraction
+      // of an edge. (An exact fixed point, the test before, is almost never reached: every step
+      // took all six iterations, eight rho evaluations in all.)
+      bool converged = std::fabs(next - d) <= kSizeTolerance * next;
       d = next;
-      if (fixed) break;
+      if (converged) break;
     }
     d = std::clamp(d, lo, hi);
     p = mid + normal * std::sqrt(d * d - 0.25 * length * length);

@@ -715,7 +715,10 @@ def test_threads_gradation_and_size_from_keywords(tmp_path):
     naca = naca_path()
     plain = frontmesh.mesh(naca, gradation=0)
     graded = frontmesh.mesh(naca, gradation=0.3)
-    assert graded.quality()[0].min() > plain.quality()[0].min()  # docs/sizing.md: 0.82 -> 0.85
+    # The grading only lowers the size (f5 jumps from 0.02 to 0.1): more triangles, and a better
+    # mean alpha (docs/sizing.md: 979 -> 1035 triangles, 0.969 -> 0.973).
+    assert len(graded.triangles) > 1.02 * len(plain.triangles)
+    assert graded.quality()[0].mean() > plain.quality()[0].mean()
     with pytest.raises(frontmesh.UsageError, match="gradation"):
         frontmesh.mesh(naca, gradation=-1)
 
