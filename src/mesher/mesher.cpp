@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <cstdio>
 
 #include <fmt/format.h>
@@ -84,9 +85,11 @@ std::shared_ptr<const Field> boundary_extension(const Model& model, const Bounda
 
 // The integral of dA / (sqrt(3)/4 rho^2) over one triangle, by recursive splitting into four
 // where the one-point rule and the rule on the four children disagree (relative 1 %).
-// size(p) gives rho at p (NaN or <= 0 where undefined: no contribution).
+// size(p) gives rho at p (NaN or <= 0 where undefined: no contribution). `centre` is the density
+// at the triangle's centroid when the caller has it (a parent's sample for this child).
 template <class Size>
-double triangle_count_integral(const Size& size, Vec2 a, Vec2 b, Vec2 c, int depth, std::size_t& budget) {
+double triangle_count_integral(const Size& size, Vec2 a, Vec2 b, Vec2 c, int depth, std::size_t& budget,
+                               std::optional<double> centre = std::nullopt) {
   constexpr double kEquilateral = 0.4330127018922193;  // sqrt(3) / 4
   auto density = [&size](Vec2 p) {
     double h = size(p);
@@ -94,16 +97,18 @@ double triangle_count_integral(const Size& size, Vec2 a, Vec2 b, Vec2 c, int dep
   };
   double area = 0.5 * std::fabs(cross(b - a, c - a));
   Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
-  double coarse = area * density((a + b + c) / 3.0);
-  double fine = 0.25 * area *
-                (density((a + ab + ca) / 3.0) + density((ab + b + bc) / 3.0) + density((ca + bc + c) / 3.0) +
-                 density((ab + bc + ca) / 3.0));
+  double coarse = area * (centre ? *centre : density((a + b + c) / 3.0));
+  // Each child's centroid, written as the child will see it (its corners in its own order), so a
+  // child's one-point rule reuses the sample: the same value as its own evaluation.
+  const double d0 = density((a + ab + ca) / 3.0), d1 = density((ab + b + bc) / 3.0),
+               d2 = density((ca + bc + c) / 3.0), d3 = density((ab + bc + ca) / 3.0);
+  double fine = 0.25 * area * (d0 + d1 + d2 + d3);
   if (depth <= 0 || budget < 4 || std::fabs(fine - coarse) <= 0.01 * fine + 1e-3) return fine;
   budget -= 4;
-  return triangle_count_integral(size, a, ab, ca, depth - 1, budget) +
-         triangle_count_integral(size, ab, b, bc, depth - 1, budget) +
-         triangle_count_integral(size, ca, bc, c, depth - 1, budget) +
-         triangle_count_integral(size, ab, bc, ca, depth - 1, budget);
+  return triangle_count_integral(size, a, ab, ca, depth - 1, budget, d0) +
+         triangle_count_integral(size, ab, b, bc, depth - 1, budget, d1) +
+         triangle_count_integral(size, ca, bc, c, depth - 1, budget, d2) +
+         triangle_count_integral(size, ab, bc, ca, depth - 1, budget, d3);
 }
 
 // The predicted triangle count, integrated over the triangulation of each surface's boundary
