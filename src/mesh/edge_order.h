@@ -6,9 +6,14 @@
 // give, found by a counting sort on min(a, b) followed by sorting each bucket on (max, id): buckets
 // hold as many edges as a vertex has neighbours, so the whole costs linear time and 4 bytes per
 // edge plus 4 per vertex.
+//
+// sort_by_first_node(triangles, node_count) sorts node triples into lexicographic order (what
+// std::sort gives) the same way: a counting sort on the first node, then each bucket by the
+// other two.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <type_traits>
 #include <utility>
@@ -91,6 +96,36 @@ template <class Ends, class Group>
 void for_each_edge_group(std::size_t count, Ends&& ends, Group&& f) {
   EdgeBuckets<std::decay_t<Ends>> buckets(count, ends);
   buckets.for_each_group(0, buckets.bucket_count(), f);
+}
+
+// Triangles in lexicographic order in linear time: a counting sort on the first node, then each
+// bucket (the triangles a node starts: a few where each triangle starts at its smallest node)
+// sorted by insertion, or by std::sort for a large fan. Needs a second copy of the triangles
+// while it runs. Every first node must be < node_count.
+inline void sort_by_first_node(std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t node_count) {
+  using Triangle = std::array<std::uint32_t, 3>;
+  std::vector<std::uint32_t> first(node_count + 1, 0);  // bucket v is [first[v], first[v + 1])
+  for (const Triangle& t : triangles) ++first[t[0] + 1];
+  for (std::size_t v = 0; v < node_count; ++v) first[v + 1] += first[v];
+  std::vector<Triangle> sorted(triangles.size());
+  for (const Triangle& t : triangles) sorted[first[t[0]]++] = t;  // now first[v] is bucket v's end
+  std::uint32_t begin = 0;
+  for (std::size_t v = 0; v < node_count; ++v) {
+    Triangle* bucket = sorted.data() + begin;
+    const std::uint32_t n = first[v] - begin;
+    if (n > 32) {
+      std::sort(bucket, bucket + n);
+    } else {
+      for (std::uint32_t i = 1; i < n; ++i) {
+        Triangle t = bucket[i];
+        std::uint32_t j = i;
+        for (; j > 0 && t < bucket[j - 1]; --j) bucket[j] = bucket[j - 1];
+        bucket[j] = t;
+      }
+    }
+    begin = first[v];
+  }
+  triangles.swap(sorted);
 }
 
 }  // namespace frontmesh::detail

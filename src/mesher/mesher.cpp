@@ -11,6 +11,7 @@
 
 #include "core/parallel.h"
 #include "delaunay/incremental_order.h"
+#include "mesh/edge_order.h"
 #include "frontmesh/boundary.h"
 #include "frontmesh/delaunay.h"
 #include "frontmesh/front.h"
@@ -193,7 +194,7 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
                     : triangulate_incremental(points, local.loops);
   // Triangles by their smallest node, then the next: the same locality for the half-edges.
   for (Triangle& t : r.triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-  std::sort(r.triangles.begin(), r.triangles.end());
+  detail::sort_by_first_node(r.triangles, points.size());
   r.seconds_triangulate = seconds_since(stage);
 
   stage = std::chrono::steady_clock::now();

@@ -1,11 +1,12 @@
-// The library's private data structures that the speed work rests on: the linear edge grouping,
-// the bounding box, the quadtree's queries (superset of every item that meets the box, on graded
-// trees and far from the origin, alone and in one joint descent), the front's reuse of segment
-// ids (with their attempt counts), the Delaunay scan of the half-edge mesh, and the threads
-// (chunked loops; smoothing and the Delaunay scan give the same mesh on any count).
+// The library's private data structures that the speed work rests on: the linear edge grouping
+// and triangle sort, the bounding box, the quadtree's queries (superset of every item that meets
+// the box, on graded trees and far from the origin, alone and in one joint descent), the front's
+// reuse of segment ids (with their attempt counts), the Delaunay scan of the half-edge mesh, and
+// the threads (chunked loops; smoothing and the Delaunay scan give the same mesh on any count).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <set>
@@ -134,6 +135,24 @@ void check_queries(Vec2 origin, double extent, std::uint64_t seed) {
       }
     }
   }
+}
+
+TEST(EdgeOrder, TrianglesSortedAsByStdSort) {
+  std::mt19937_64 random(11);
+  for (std::uint32_t nodes : {1u, 3u, 50u, 2000u}) {
+    std::uniform_int_distribution<std::uint32_t> node(0, nodes - 1);
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    for (int i = 0; i < 5000; ++i) triangles.push_back({node(random), node(random), node(random)});
+    // A fan: node 0 starts a hundred more (the bucket sorted by std::sort), some repeated.
+    for (std::uint32_t i = 0; i < 100; ++i) triangles.push_back({0, node(random), i % 7});
+    std::vector<std::array<std::uint32_t, 3>> expected = triangles;
+    std::sort(expected.begin(), expected.end());
+    detail::sort_by_first_node(triangles, nodes);
+    EXPECT_EQ(triangles, expected) << nodes << " nodes";
+  }
+  std::vector<std::array<std::uint32_t, 3>> none;
+  detail::sort_by_first_node(none, 0);
+  EXPECT_TRUE(none.empty());
 }
 
 TEST(BBox, AddGrowsTheBoxAndSkipsNaN) {
