@@ -357,8 +357,16 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
       queue(v);
       mesh.for_outgoing(v, [&](std::uint32_t e) { queue(mesh.target(e)); });
     }
+    // In increasing order: a large set by one scan of the marks, a small one by sorting.
+    if (next_active.size() > queued.size() / 16) {
+      next_active.clear();
+      for (std::uint32_t u = 0; u < queued.size(); ++u) {
+        if (queued[u]) next_active.push_back(u);
+      }
+    } else {
+      std::sort(next_active.begin(), next_active.end());
+    }
     for (std::uint32_t u : next_active) queued[u] = 0;
-    std::sort(next_active.begin(), next_active.end());
     active.swap(next_active);
   };
 
