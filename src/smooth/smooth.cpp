@@ -295,11 +295,20 @@ class Passes {
   void colour_blocks() {
     const std::size_t count = (mesh_.vertex_count() + kBlock - 1) / kBlock;
     std::vector<std::vector<std::uint32_t>> lower(count);  // the lower blocks joined to each block
-    for (std::uint32_t e = 0; e < 3 * mesh_.triangle_count(); ++e) {
-      std::uint32_t a = mesh_.origin(e) / kBlock, b = mesh_.target(e) / kBlock;
-      if (a == b) continue;
+    auto join = [&](std::uint32_t a, std::uint32_t b) {
+      if (a == b) return;
       std::vector<std::uint32_t>& l = lower[std::max(a, b)];
       if (std::find(l.begin(), l.end(), std::min(a, b)) == l.end()) l.push_back(std::min(a, b));
+    };
+    // Triangle by triangle (its half-edges 3t, 3t + 1, 3t + 2 join its corners in turn): most
+    // triangles lie in one block and are passed over at once.
+    for (std::uint32_t t = 0; t < mesh_.triangle_count(); ++t) {
+      const std::uint32_t a = mesh_.origin(3 * t) / kBlock, b = mesh_.origin(3 * t + 1) / kBlock,
+                          c = mesh_.origin(3 * t + 2) / kBlock;
+      if (a == b && b == c) continue;
+      join(a, b);
+      join(b, c);
+      join(c, a);
     }
     colour_.assign(count, 0);
     colours_ = count > 0 ? 1 : 0;
