@@ -346,7 +346,7 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   };
   // The later passes revisit only the vertices next to a vertex that moved in the pass before
   // (the others' stars did not change); the first looks at all of them.
-  std::vector<std::uint32_t> active, next_active;
+  std::vector<std::uint32_t> active;
   std::vector<std::uint8_t> queued(mesh.vertex_count(), 0);
   auto all_interior = [&] {
     active.clear();
@@ -355,28 +355,21 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
     }
   };
   auto queue_neighbourhood_of_moved = [&] {
-    next_active.clear();
+    auto mark = [&](std::uint32_t u) {
+      if (interior(mesh, u)) queued[u] = 1;
+    };
     for (std::uint32_t v : moved) {
-      auto queue = [&](std::uint32_t u) {
-        if (!queued[u] && interior(mesh, u)) {
-          queued[u] = 1;
-          next_active.push_back(u);
-        }
-      };
-      queue(v);
-      mesh.for_outgoing(v, [&](std::uint32_t e) { queue(mesh.target(e)); });
+      mark(v);
+      mesh.for_outgoing(v, [&](std::uint32_t e) { mark(mesh.target(e)); });
     }
-    // In increasing order: a large set by one scan of the marks, a small one by sorting.
-    if (next_active.size() > queued.size() / 16) {
-      next_active.clear();
-      for (std::uint32_t u = 0; u < queued.size(); ++u) {
-        if (queued[u]) next_active.push_back(u);
+    // In increasing order, read off the marks in one scan.
+    active.clear();
+    for (std::uint32_t u = 0; u < queued.size(); ++u) {
+      if (queued[u]) {
+        queued[u] = 0;
+        active.push_back(u);
       }
-    } else {
-      std::sort(next_active.begin(), next_active.end());
     }
-    for (std::uint32_t u : next_active) queued[u] = 0;
-    active.swap(next_active);
   };
 
   if (options.sweeps > 0) all_interior();
