@@ -15,11 +15,28 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace frontmesh::detail {
+
+// Sorts a bucket of a counting sort: a few items (a vertex's degree) by insertion, a large one
+// (a fan) by std::sort.
+template <class T, class Less>
+void sort_bucket(T* first, std::size_t n, Less less) {
+  if (n > 32) {
+    std::sort(first, first + n, less);
+    return;
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    T x = first[i];
+    std::size_t j = i;
+    for (; j > 0 && less(x, first[j - 1]); --j) first[j] = first[j - 1];
+    first[j] = x;
+  }
+}
 
 // The counting sort behind for_each_edge_group: edge ids by their smaller end ("buckets"). Ranges
 // of buckets may be visited apart, from different threads at once (each sorts and reads only its
@@ -59,22 +76,11 @@ class EdgeBuckets {
     for (std::size_t v = first_bucket; v < last_bucket; ++v) {
       std::uint32_t* bucket = order_.data() + start_[v];
       const std::size_t n = start_[v + 1] - start_[v];
-      // Order the bucket on the larger end, ties by id. Buckets hold a few edges (a vertex's
-      // degree), sorted by insertion; std::stable_sort would allocate a buffer per bucket. Large
-      // ones (a fan) take std::sort on (larger end, id).
-      if (n > 32) {
-        std::sort(bucket, bucket + n, [&](std::uint32_t x, std::uint32_t y) {
-          return std::pair(larger(x), x) < std::pair(larger(y), y);
-        });
-      } else {
-        for (std::size_t i = 1; i < n; ++i) {  // the ids come in increasing order: stable is enough
-          std::uint32_t e = bucket[i];
-          auto key = larger(e);
-          std::size_t j = i;
-          for (; j > 0 && larger(bucket[j - 1]) > key; --j) bucket[j] = bucket[j - 1];
-          bucket[j] = e;
-        }
-      }
+      // Order the bucket on the larger end, ties by id (std::stable_sort would allocate a buffer
+      // per bucket).
+      sort_bucket(bucket, n, [&](std::uint32_t x, std::uint32_t y) {
+        return std::pair(larger(x), x) < std::pair(larger(y), y);
+      });
       const std::uint32_t* first = bucket;
       const std::uint32_t* last = bucket + n;
       while (first != last) {
@@ -99,8 +105,8 @@ void for_each_edge_group(std::size_t count, Ends&& ends, Group&& f) {
 }
 
 // Triangles in lexicographic order in linear time: a counting sort on the first node, then each
-// bucket (the triangles a node starts: a few where each triangle starts at its smallest node)
-// sorted by insertion, or by std::sort for a large fan. Needs a second copy of the triangles
+// bucket (the triangles a node starts: a few where each triangle starts at its smallest node) by
+// sort_bucket. Needs a second copy of the triangles
 // while it runs. Every first node must be < node_count.
 inline void sort_by_first_node(std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t node_count) {
   using Triangle = std::array<std::uint32_t, 3>;
@@ -111,18 +117,7 @@ inline void sort_by_first_node(std::vector<std::array<std::uint32_t, 3>>& triang
   for (const Triangle& t : triangles) sorted[first[t[0]]++] = t;  // now first[v] is bucket v's end
   std::uint32_t begin = 0;
   for (std::size_t v = 0; v < node_count; ++v) {
-    Triangle* bucket = sorted.data() + begin;
-    const std::uint32_t n = first[v] - begin;
-    if (n > 32) {
-      std::sort(bucket, bucket + n);
-    } else {
-      for (std::uint32_t i = 1; i < n; ++i) {
-        Triangle t = bucket[i];
-        std::uint32_t j = i;
-        for (; j > 0 && t < bucket[j - 1]; --j) bucket[j] = bucket[j - 1];
-        bucket[j] = t;
-      }
-    }
+    sort_bucket(sorted.data() + begin, first[v] - begin, std::less<Triangle>());
     begin = first[v];
   }
   triangles.swap(sorted);
