@@ -27,9 +27,17 @@ namespace {
 constexpr double kAlphaNorm = 3.4641016151377544;  // 2 sqrt(3)
 
 // The triangles around one vertex, as the pairs (b, c) opposite to it.
+//
+// Every quantity of a triangle that does not depend on where the vertex is (the rim b - c and its
+// squared length) is computed once per gather, not once per trial position. The trial formulas
+// use p - b and p - c only: b - p is exactly -(p - b) in IEEE arithmetic, so cross(b - p, c - p)
+// is exactly cross(p - b, p - c), and c.x - b.x exactly -(b - c).x; the values are those of the
+// formulas written out.
 struct Star {
   static constexpr int kCapacity = 64;
   std::array<Vec2, kCapacity> b, c;
+  std::array<Vec2, kCapacity> rim;       // b - c
+  std::array<double, kCapacity> rim2;    // |b - c|^2
   int size = 0;
   double shortest = INFINITY;  // shortest edge from the vertex
   double mean_square = 0.0;    // mean squared length of the edges from the vertex
@@ -38,7 +46,7 @@ struct Star {
     size = 0;
     bool fits = true;
     Vec2 p = mesh.point(v);
-    shortest = INFINITY;
+    double shortest_square = INFINITY;
     mean_square = 0.0;
     mesh.for_outgoing(v, [&](std::uint32_t e) {
       if (size == kCapacity) {
@@ -47,10 +55,15 @@ struct Star {
       }
       b[size] = mesh.point(mesh.target(e));
       c[size] = mesh.point(mesh.origin(HalfEdgeMesh::prev(e)));
-      shortest = std::min(shortest, distance(p, b[size]));
-      mean_square += norm2(p - b[size]);
+      rim[size] = b[size] - c[size];
+      rim2[size] = norm2(rim[size]);
+      double square = norm2(p - b[size]);
+      shortest_square = std::min(shortest_square, square);
+      mean_square += square;
       ++size;
     });
+    // One square root: it is monotonic and correctly rounded, so this is the shortest distance.
+    shortest = std::sqrt(shortest_square);
     if (size > 0) mean_square /= size;
     return fits && size > 0;
   }
@@ -68,8 +81,9 @@ struct Star {
   double worst(Vec2 p) const {
     double w = INFINITY;
     for (int i = 0; i < size; ++i) {
-      double a2 = cross(b[i] - p, c[i] - p);
-      double sq = norm2(p - b[i]) + norm2(b[i] - c[i]) + norm2(c[i] - p);
+      Vec2 pb = p - b[i], pc = p - c[i];
+      double a2 = cross(pb, pc);  // = cross(b - p, c - p)
+      double sq = norm2(pb) + rim2[i] + norm2(pc);
       if (!ccw(p, b[i], c[i], a2, sq)) return -1.0;
       w = std::min(w, kAlphaNorm * a2 / sq);
     }
@@ -83,14 +97,14 @@ struct Star {
     Vec2 g{0, 0};
     for (int i = 0; i < size; ++i) {
       Vec2 pb = p - b[i], pc = p - c[i];
-      double a2 = cross(b[i] - p, c[i] - p);
-      double sq = norm2(pb) + norm2(b[i] - c[i]) + norm2(pc);
+      double a2 = cross(pb, pc);  // = cross(b - p, c - p)
+      double sq = norm2(pb) + rim2[i] + norm2(pc);
       if (!ccw(p, b[i], c[i], a2, sq)) return false;
       double alpha = kAlphaNorm * a2 / sq;
       sum += alpha;
       w = std::min(w, alpha);
       // d(a2)/dp = (b.y - c.y, c.x - b.x); d(sq)/dp = 2 (p - b) + 2 (p - c)
-      Vec2 da2{b[i].y - c[i].y, c[i].x - b[i].x};
+      Vec2 da2{rim[i].y, -rim[i].x};
       g += (kAlphaNorm / (sq * sq)) * (sq * da2 - (2.0 * a2) * (pb + pc));
     }
     mean = sum / size;
@@ -101,16 +115,18 @@ struct Star {
 };
 
 // Gradient ascent of the star's mean alpha, with backtracking; the star's worst alpha may not
-// fall below `floor`. Returns the new position (p itself if nothing improved).
+// fall below the smaller of `threshold` and its worst alpha at p. Returns the new position (p
+// itself if nothing improved).
 //
 // The first trial step is the Newton step of a regular star: with the vertex moved by delta from
 // the centre of a regular hexagon of spoke L the mean alpha is 1 - (2/3) (delta / L)^2, so the
 // gradient is (4/3) delta / L^2 and delta = 0.75 L^2 |g|. It is capped at 0.2 of the shortest
 // spoke; backtracking halves it when it does not improve.
-Vec2 ascend(const Star& star, Vec2 p, int iterations, double floor) {
+Vec2 ascend(const Star& star, Vec2 p, int iterations, double threshold) {
   double f, w;
   Vec2 g;
   if (!star.measure(p, f, w, g)) return p;
+  const double floor = std::min(w, threshold);  // w is star.worst(p)
   for (int it = 0; it < iterations; ++it) {
     double gn = norm(g);
     // First-order gain of a step of 0.2 of the shortest edge below 1e-5 in alpha: done.
@@ -406,8 +422,7 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
     Tally t = passes.run(active, passes_done, [&](std::uint32_t v, Star& star, const SizeField*, Tally& out) {
       if (!star.gather(mesh, v)) return;
       Vec2 p = mesh.point(v);
-      double floor = std::min(star.worst(p), options.optimisation_threshold);
-      Vec2 q = ascend(star, p, 4, floor);
+      Vec2 q = ascend(star, p, 4, options.optimisation_threshold);
       if (!(q == p)) {
         mesh.move(v, q);
         // A move shorter than the settle distance changes the neighbours' optimum too little to
