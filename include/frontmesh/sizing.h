@@ -38,6 +38,9 @@ class Field {
   virtual ~Field() = default;
   // The raw value at p (may be anything, even NaN: SizeField checks the final size).
   virtual double value(Vec2 p) const = 0;
+  // out[i] = value(p[i]) for i < n, the same values bit for bit, in one call (a MathEval field
+  // evaluates a block of points per instruction). The default calls value() in order.
+  virtual void values(const Vec2* p, std::size_t n, double* out) const;
   virtual std::unique_ptr<Field> clone() const = 0;
   // "field 1 (MathEval)"; used in error messages.
   virtual std::string describe() const = 0;
@@ -96,6 +99,10 @@ class SizeField {
 
   // rho at p (background field, extension of point sizes; clamped; scaled; graded). Checked.
   double operator()(Vec2 p) const;
+  // out[i] = (*this)(p[i]) for i < n, the same values bit for bit (the background field is
+  // evaluated for all the points at once); throws as operator() would at the first point that
+  // has no valid size.
+  void operator()(const Vec2* p, std::size_t n, double* out) const;
   // The same without the check: NaN where rho is not a positive finite number (for trial points
   // that may lie outside the domain, where the size need not be defined).
   double at_or_nan(Vec2 p) const noexcept;
@@ -135,6 +142,8 @@ class SizeField {
   // Unscaled, unclamped minimum of the sources at p; `point_lc` is the interpolated point size
   // (0 = none).
   double combine(Vec2 p, double point_lc) const;
+  // The same with the background field's value at p given (ignored without a background field).
+  double combine(Vec2 p, double background, double point_lc) const;
   double finish(Vec2 p, double raw) const;
   // Builds graded_ from a copy of this field without it (and the curvature samples as sources).
   void grade();

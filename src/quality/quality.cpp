@@ -2,6 +2,7 @@
 #include "frontmesh/quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -72,18 +73,64 @@ struct Partial {
 
 int bin(double v) { return std::clamp(static_cast<int>(v * kHistogramBins), 0, kHistogramBins - 1); }
 
+// Passes over the triangles that cannot change the smallest or the largest angle found so far,
+// so that only a few need triangle_angles' three arc tangents. The angle at a corner is
+// atan2(y, x) with y = |u x v| and x = u . v, u and v the corner's two edges, exactly as
+// triangle_angles computes them; it is safely above an angle m below 90 degrees when x <= 0 or
+// y > tan(m) x (1 + kMargin), and safely below an angle M of 91 degrees or more when x > 0 or
+// y > tan(180 - M) |x| (1 + kMargin). The margin is far above the rounding of atan2 and of the
+// conversion to degrees, so a triangle passed over would not have changed either extreme: the
+// summary is the one of all the triangles, bit for bit.
+class AngleExtremes {
+ public:
+  AngleExtremes(double& smallest, double& largest) : smallest_(smallest), largest_(largest) { update(); }
+
+  void add(Vec2 a, Vec2 b, Vec2 c) {
+    if (inside(a, b, c) && inside(b, c, a) && inside(c, a, b)) return;
+    std::array<double, 2> angles = triangle_angles(a, b, c);
+    if (angles[0] < smallest_ || angles[1] > largest_) {
+      smallest_ = std::min(smallest_, angles[0]);
+      largest_ = std::max(largest_, angles[1]);
+      update();
+    }
+  }
+
+ private:
+  static constexpr double kMargin = 1e-9;
+  static constexpr double kDegree = std::numbers::pi / 180.0;
+
+  void update() {
+    // Only a smallest angle of at most 60 degrees (plus rounding) and a largest one of 91
+    // degrees or more allow passing over (nearer 90 the tangent is too steep for the margin):
+    // before the first triangle, and in meshes without such an angle, every triangle is measured.
+    above_ = smallest_ <= 60.001 ? std::tan(smallest_ * kDegree) * (1.0 + kMargin) : -1.0;
+    below_ = largest_ >= 91.0 && largest_ <= 180.0 ? std::tan((180.0 - largest_) * kDegree) * (1.0 + kMargin) : -1.0;
+  }
+
+  // The angle at p of triangle (p, q, r) is safely inside (smallest, largest).
+  bool inside(Vec2 p, Vec2 q, Vec2 r) const {
+    if (above_ < 0.0 || below_ < 0.0) return false;
+    Vec2 u = q - p, v = r - p;
+    double y = std::fabs(cross(u, v)), x = dot(u, v);
+    return x > 0.0 ? y > above_ * x : y > below_ * -x;
+  }
+
+  double& smallest_;
+  double& largest_;
+  double above_ = -1.0, below_ = -1.0;
+};
+
 void add_triangles(const Mesh& mesh, std::size_t first, std::size_t last, Partial& p) {
+  AngleExtremes angles(p.angle_min, p.angle_max);
   for (std::size_t t = first; t < last; ++t) {
     const auto& tri = mesh.triangles[t];
     Vec2 a = mesh.points[tri[0]], b = mesh.points[tri[1]], c = mesh.points[tri[2]];
     double alpha = triangle_alpha(a, b, c), beta = triangle_beta(a, b, c);
-    auto angles = triangle_angles(a, b, c);
+    angles.add(a, b, c);
     p.alpha_sum += alpha;
     p.beta_sum += beta;
     p.alpha_min = std::min(p.alpha_min, alpha);
     p.beta_min = std::min(p.beta_min, beta);
-    p.angle_min = std::min(p.angle_min, angles[0]);
-    p.angle_max = std::max(p.angle_max, angles[1]);
     ++p.alpha_histogram[bin(alpha)];
     ++p.beta_histogram[bin(beta)];
   }
@@ -121,6 +168,23 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size, int thre
       return;
     }
     const SizeField* field = !conformity || worker == 0 ? size : &copies[worker - 1];
+    // The sizes at the edges' midpoints are asked kBatch at a time (a MathEval field evaluates
+    // them a block per instruction); the edges are summed in the same order as one by one.
+    constexpr std::size_t kBatch = 256;
+    std::array<Vec2, kBatch> midpoints;
+    std::array<double, kBatch> lengths, sizes;
+    std::size_t pending = 0;
+    auto flush = [&] {
+      (*field)(midpoints.data(), pending, sizes.data());
+      for (std::size_t i = 0; i < pending; ++i) {
+        double c = lengths[i] / sizes[i];
+        p.conformity_sum += c;
+        p.in_range += (c >= lo && c <= hi) ? 1 : 0;
+        p.conformity_min = std::min(p.conformity_min, c);
+        p.conformity_max = std::max(p.conformity_max, c);
+      }
+      pending = 0;
+    };
     std::size_t first = (chunk - triangle_chunks) * kChunk;
     buckets.for_each_group(first, std::min(buckets.bucket_count(), first + kChunk),
                            [&](const std::uint32_t* group, const std::uint32_t*) {
@@ -128,12 +192,11 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size, int thre
                              if (!field) return;
                              auto [u, v] = ends(*group);
                              Vec2 a = mesh.points[u], b = mesh.points[v];
-                             double c = distance(a, b) / (*field)(0.5 * (a + b));
-                             p.conformity_sum += c;
-                             p.in_range += (c >= lo && c <= hi) ? 1 : 0;
-                             p.conformity_min = std::min(p.conformity_min, c);
-                             p.conformity_max = std::max(p.conformity_max, c);
+                             lengths[pending] = distance(a, b);
+                             midpoints[pending] = 0.5 * (a + b);
+                             if (++pending == kBatch) flush();
                            });
+    if (pending > 0) flush();
   });
 
   Partial all;

@@ -1,5 +1,6 @@
 // Gmsh's MathEval field on CompiledExpression (sizing/expression.h: the syntax, the compiler and
 // how its values compare with muparser's). See sizing.h for the accepted syntax.
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -42,6 +43,28 @@ class MathEvalField final : public Field {
     }
     std::vector<double> values(count);
     return evaluate_at(p, values.data());
+  }
+
+  // Without input fields: CompiledExpression::evaluate_many on the points' coordinates, in
+  // blocks (its values are evaluate()'s, bit for bit). With them: point by point, so that an
+  // input field's error comes at the same point as from value().
+  void values(const Vec2* p, std::size_t n, double* out) const override {
+    if (!inputs_.empty()) {
+      Field::values(p, n, out);
+      return;
+    }
+    constexpr std::size_t kPoints = 256;
+    std::array<double, kPoints> xs, ys, zs;
+    zs.fill(0.0);
+    const double* columns[3] = {xs.data(), ys.data(), zs.data()};
+    for (std::size_t first = 0; first < n; first += kPoints) {
+      const std::size_t count = std::min(kPoints, n - first);
+      for (std::size_t i = 0; i < count; ++i) {
+        xs[i] = p[first + i].x;
+        ys[i] = p[first + i].y;
+      }
+      compiled_.evaluate_many(columns, count, out + first);
+    }
   }
 
   std::unique_ptr<Field> clone() const override { return std::make_unique<MathEvalField>(*this); }

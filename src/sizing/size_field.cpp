@@ -207,10 +207,18 @@ void SizeField::set_boundary_extension(std::shared_ptr<const Field> extension) {
   if (gradation_ > 0.0) grade();
 }
 
+void Field::values(const Vec2* p, std::size_t n, double* out) const {
+  for (std::size_t i = 0; i < n; ++i) out[i] = value(p[i]);
+}
+
 double SizeField::combine(Vec2 p, double point_lc) const {
+  return combine(p, background_ ? background_->value(p) : INFINITY, point_lc);
+}
+
+double SizeField::combine(Vec2 p, double background, double point_lc) const {
   double raw = INFINITY;  // "no source"
   if (background_) {
-    raw = background_->value(p);
+    raw = background;
     if (std::isinf(raw)) {
       throw InvalidSizeField(fmt::format("{} is infinite at ({:.17g}, {:.17g}); a mesh size must be positive and "
                                          "finite everywhere in the domain",
@@ -250,6 +258,17 @@ double SizeField::operator()(Vec2 p) const {
     // Undefined there: the ungraded size says why (and throws).
   }
   return finish(p, combine(p, 0.0));
+}
+
+void SizeField::operator()(const Vec2* p, std::size_t n, double* out) const {
+  if (graded_ || !background_) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = (*this)(p[i]);
+    return;
+  }
+  // The background's values first (fields are pure functions of the point, so the order in which
+  // they are asked does not change them), then the rest point by point, in order.
+  background_->values(p, n, out);
+  for (std::size_t i = 0; i < n; ++i) out[i] = finish(p[i], combine(p[i], out[i], 0.0));
 }
 
 double SizeField::at_or_nan(Vec2 p) const noexcept {

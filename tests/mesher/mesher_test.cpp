@@ -1,8 +1,10 @@
 // End-to-end meshing: every mesh the tests make goes through the validity checker.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -294,6 +296,64 @@ TEST(QualityThreads, SameSummaryWhateverTheThreadCount) {
     EXPECT_EQ(q.conformity_min, one.conformity_min) << threads;
     EXPECT_EQ(q.conformity_max, one.conformity_max) << threads;
   }
+}
+
+// The summary's smallest and largest angles are those of triangle_angles over every triangle, bit
+// for bit (measure_quality passes over the triangles that cannot change them), on meshes whose
+// largest angle is below 91 degrees (all measured), just above 90, and far above, with
+// degenerate triangles.
+TEST(QualitySummary, AnglesAreTheExtremesOfEveryTriangle) {
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto expect_extremes = [](const Mesh& mesh, const char* what) {
+    double smallest = INFINITY, largest = 0.0;
+    for (const Triangle& t : mesh.triangles) {
+      std::array<double, 2> a = triangle_angles(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+      smallest = std::min(smallest, a[0]);
+      largest = std::max(largest, a[1]);
+    }
+    QualitySummary q = measure_quality(mesh, nullptr, 1);
+    EXPECT_EQ(q.angle_min, smallest) << what;
+    EXPECT_EQ(q.angle_max, largest) << what;
+  };
+  for (double jitter : {0.0, 0.002, 0.05, 0.3}) {
+    // A grid of right triangles (largest angle 90 when not jittered), its points moved by up to
+    // `jitter` of a cell.
+    Mesh grid;
+    const std::uint32_t n = 120;
+    for (std::uint32_t j = 0; j <= n; ++j) {
+      for (std::uint32_t i = 0; i <= n; ++i) {
+        grid.points.push_back(Vec2{(i + jitter * (unit(random) - 0.5)) / n, (j + jitter * (unit(random) - 0.5)) / n});
+      }
+    }
+    for (std::uint32_t j = 0; j < n; ++j) {
+      for (std::uint32_t i = 0; i < n; ++i) {
+        std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+        grid.triangles.push_back({a, b, d});
+        grid.triangles.push_back({a, d, c});
+      }
+    }
+    expect_extremes(grid, "grid");
+  }
+  // Random triangles of every shape, some with two corners nearly or exactly on each other, or
+  // collinear.
+  Mesh soup;
+  for (std::uint32_t t = 0; t < 30000; ++t) {
+    Vec2 a{unit(random), unit(random)}, b{unit(random), unit(random)}, c{unit(random), unit(random)};
+    if (t % 97 == 0) c = a + 0.5 * (b - a);
+    if (t % 89 == 0) b = a + Vec2{1e-12 * unit(random), 1e-12 * unit(random)};
+    if (t % 83 == 0) c = a;
+    std::uint32_t first = static_cast<std::uint32_t>(soup.points.size());
+    soup.points.insert(soup.points.end(), {a, b, c});
+    soup.triangles.push_back({first, first + 1, first + 2});
+    // From here on, mostly well-shaped triangles: the extremes found first must hold.
+    if (t > 1000) {
+      double h = 0.01 * unit(random) + 0.001;
+      soup.points.insert(soup.points.end(), {a, a + Vec2{h, 0.1 * h}, a + Vec2{0.4 * h, 0.9 * h}});
+      soup.triangles.push_back({first + 3, first + 4, first + 5});
+    }
+  }
+  expect_extremes(soup, "random triangles");
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "frontmesh/geo.h"
 #include "frontmesh/sizing.h"
@@ -74,6 +77,66 @@ Mesh.MeshSizeFactor = 0.5;
   more.gradation = 0.0;
   more.factor = 2.0;  // --size-factor multiplies Mesh.MeshSizeFactor
   EXPECT_DOUBLE_EQ(SizeField::from_model(doc.model, more)({0.4, 0}), 0.4);
+}
+
+// The batch operator() gives operator()'s values bit for bit (the MathEval background evaluated a
+// block per instruction), and throws the same error at the first point without a valid size.
+TEST(SizeField, BatchValuesAreThePointValues) {
+  auto model_with = [](const std::string& field) {
+    return read_geo_string(R"(
+Point(1) = {-1, -1, 0, 0.3}; Point(2) = {2, -1, 0, 0.3}; Point(3) = {2, 2, 0, 0.3}; Point(4) = {-1, 2, 0, 0.3};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+)" + field, "batch.geo").model;
+  };
+  const std::string f5 =
+      "Field[1] = MathEval; Field[1].F = \"0.03*(step(0.5-x)*(0.2*sqrt((x+0.05)^2+y^2)+0.02) + "
+      "(1-step(0.5-x))*(0.2*sqrt((x-1.05)^2+(y-0.3)^2)+0.1))\"; Background Field = 1;\n"
+      "Mesh.MeshSizeMin = 0.004; Mesh.MeshSizeFactor = 0.9;";
+  // A MathEval that reads another field (evaluated point by point) and a Min of two fields.
+  const std::string nested =
+      "Field[1] = MathEval; Field[1].F = \"0.05 + 0.1*x*x\";\n"
+      "Field[2] = MathEval; Field[2].F = \"F1 * (1 + y*y)\";\n"
+      "Field[3] = Min; Field[3].FieldsList = {1, 2}; Background Field = 3;";
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> coordinate(-1.0, 2.0);
+  std::vector<Vec2> points(1000);
+  for (Vec2& p : points) p = {coordinate(random), coordinate(random)};
+  points[7] = {0.5, 0.15};  // on the step
+  for (const std::string& field : {f5, nested, std::string()}) {
+    for (double gradation : {0.0, 0.3}) {
+      SizeOverrides o;
+      o.gradation = gradation;
+      SizeField size = SizeField::from_model(model_with(field), o);
+      for (std::size_t n : {0u, 1u, 31u, 257u, 1000u}) {
+        std::vector<double> out(n, -1.0);
+        size(points.data(), n, out.data());
+        for (std::size_t i = 0; i < n; ++i) {
+          ASSERT_EQ(out[i], size(points[i])) << field << ", gradation " << gradation << ", point " << i << " of " << n;
+        }
+      }
+    }
+  }
+  // A size that is negative for x > 1: the batch throws at the first such point, as one by one.
+  SizeOverrides o;
+  o.gradation = 0.0;
+  SizeField bad = SizeField::from_model(model_with("Field[1] = MathEval; Field[1].F = \"1 - x\"; Background Field = 1;"), o);
+  std::vector<Vec2> row = {{0.0, 0.0}, {0.5, 0.0}, {1.5, 0.25}, {1.7, 0.0}};
+  std::string one_by_one;
+  try {
+    for (Vec2 p : row) (void)bad(p);
+  } catch (const InvalidSizeField& e) {
+    one_by_one = e.what();
+  }
+  ASSERT_NE(one_by_one, "");
+  EXPECT_NE(one_by_one.find("1.5"), std::string::npos) << one_by_one;
+  std::vector<double> out(row.size());
+  try {
+    bad(row.data(), row.size(), out.data());
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidSizeField& e) {
+    EXPECT_EQ(std::string(e.what()), one_by_one);
+  }
 }
 
 TEST(SizeField, PointSizesAlongCurvesAndFieldMinimum) {
