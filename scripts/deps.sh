@@ -2,7 +2,7 @@
 # Installs the Debian packages frontmesh needs, or says exactly what to install.
 #   scripts/deps.sh build   packages to build the library, the command line and the Python module
 #   scripts/deps.sh test    the above plus what the test suite uses (GMP, gmsh, meshio, pytest)
-#   scripts/deps.sh bench   the above plus the peers of the benchmarks (CGAL)
+#   scripts/deps.sh bench   the above plus the peers of the benchmarks (CGAL) and valgrind
 # As root it runs apt-get; otherwise it prints the sudo apt-get line and fails.
 set -euo pipefail
 
@@ -10,7 +10,7 @@ build=(cmake ninja-build g++ pkg-config libmuparser-dev libcli11-dev nlohmann-js
        libcairo2-dev pybind11-dev python3-dev python3-numpy python3-setuptools python3-wheel python3-pip
        libgtest-dev libgmock-dev)
 test=(libgmp-dev python3-pytest python3-meshio python3-gmsh python3-vtk9 python3-dolfinx gmsh clang libclang-rt-14-dev)
-bench=(libbenchmark-dev libcgal-dev hyperfine time)
+bench=(libbenchmark-dev libcgal-dev hyperfine time valgrind)
 
 case "${1:-build}" in
   build) wanted=("${build[@]}") ;;
