@@ -35,6 +35,7 @@ BASE_TRIANGLES = {"f5": 980.0, "f6": 1980.0}
 # are those of the symbols, so inlined helpers count in the part that inlined them).
 PARTS = [
     ("size evaluation", r"interpret|CompiledExpression|MathEvalField|SizeField|__ieee754_pow|square_pow"),
+    ("predicted count (its own code)", r"CountIntegral|triangle_count_integral|predicted_triangles"),
     ("exact predicates (all stages)", r"incircle|orient2d|segments_intersect"),
     ("smoothing (stage 4)", r"smooth|Passes|HalfEdgeMesh"),
     ("advancing front (stage 2)", r"place_interior_points|Advancer|FrontState|QuadIndex|SegmentHeap"),

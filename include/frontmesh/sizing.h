@@ -109,6 +109,9 @@ class SizeField {
   // The same with `point_lc` (> 0) standing for the point sizes' extension at p (the mesher's
   // prediction before the extension is built); the gradation is not applied.
   double at_or_nan(Vec2 p, double point_lc) const noexcept;
+  // out[i] = at_or_nan(p[i]) (point_lc null), or at_or_nan(p[i], point_lc[i]), for i < n: the same
+  // values bit for bit, the background field evaluated for all the points at once.
+  void at_or_nan(const Vec2* p, const double* point_lc, std::size_t n, double* out) const noexcept;
   // rho at parameter u of a curve of the model: as operator() at curve.eval(u), plus the points'
   // lc interpolated linearly in u between the curve's end points (Mesh.MeshSizeFromPoints) and
   // the curvature size 2 pi R(u) / N (Mesh.MeshSizeFromCurvature = N), by min.

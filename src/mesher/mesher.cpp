@@ -5,13 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 
 #include <fmt/format.h>
 
 #include "core/parallel.h"
 #include "delaunay/incremental_order.h"
 #include "mesh/edge_order.h"
+#include "mesher/prediction.h"
 #include "frontmesh/boundary.h"
 #include "frontmesh/delaunay.h"
 #include "frontmesh/front.h"
@@ -22,37 +22,14 @@ namespace frontmesh {
 
 namespace {
 
+using detail::local_surface;
+using detail::LocalSurface;
+using detail::predicted_triangles;
+
 constexpr int kDefaultSmoothing = 5;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// A surface's boundary nodes renumbered from 0 (in loop order), with the map back.
-struct LocalSurface {
-  std::vector<std::uint32_t> global;  // local node -> global node
-  std::vector<Vec2> points;
-  std::vector<std::vector<std::uint32_t>> loops;
-};
-
-LocalSurface local_surface(const Model& model, const BoundaryMesh& boundary, int surface_id) {
-  SurfaceBoundary sb = surface_boundary(model, boundary, surface_id);
-  LocalSurface local;
-  std::vector<std::uint32_t> local_of(boundary.nodes.size(), kNone);
-  for (const std::vector<std::uint32_t>& loop : sb.loops) {
-    std::vector<std::uint32_t> local_loop;
-    for (std::uint32_t v : loop) {
-      if (local_of[v] == kNone) {
-        local_of[v] = static_cast<std::uint32_t>(local.global.size());
-        local.global.push_back(v);
-      }
-      local_loop.push_back(local_of[v]);
-    }
-    local.loops.push_back(std::move(local_loop));
-  }
-  local.points.reserve(local.global.size());
-  for (std::uint32_t v : local.global) local.points.push_back(boundary.nodes[v]);
-  return local;
 }
 
 // Gmsh's Mesh.MeshSizeExtendFromBoundary: the point sizes at the boundary nodes, interpolated
@@ -82,67 +59,6 @@ std::shared_ptr<const Field> boundary_extension(const Model& model, const Bounda
     }
   }
   return make_mesh_field(boundary.nodes, triangles, std::move(values), "the point sizes extended from the boundary");
-}
-
-// The integral of dA / (sqrt(3)/4 rho^2) over one triangle, by recursive splitting into four
-// where the one-point rule and the rule on the four children disagree (relative 1 %).
-// size(p) gives rho at p (NaN or <= 0 where undefined: no contribution). `centre` is the density
-// at the triangle's centroid when the caller has it (a parent's sample for this child).
-template <class Size>
-double triangle_count_integral(const Size& size, Vec2 a, Vec2 b, Vec2 c, int depth, std::size_t& budget,
-                               std::optional<double> centre = std::nullopt) {
-  constexpr double kEquilateral = 0.4330127018922193;  // sqrt(3) / 4
-  auto density = [&size](Vec2 p) {
-    double h = size(p);
-    return h > 0.0 ? 1.0 / (kEquilateral * h * h) : 0.0;
-  };
-  double area = 0.5 * std::fabs(cross(b - a, c - a));
-  Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
-  double coarse = area * (centre ? *centre : density((a + b + c) / 3.0));
-  // Each child's centroid, written as the child will see it (its corners in its own order), so a
-  // child's one-point rule reuses the sample: the same value as its own evaluation.
-  const double d0 = density((a + ab + ca) / 3.0), d1 = density((ab + b + bc) / 3.0),
-               d2 = density((ca + bc + c) / 3.0), d3 = density((ab + bc + ca) / 3.0);
-  double fine = 0.25 * area * (d0 + d1 + d2 + d3);
-  if (depth <= 0 || budget < 4 || std::fabs(fine - coarse) <= 0.01 * fine + 1e-3) return fine;
-  budget -= 4;
-  return triangle_count_integral(size, a, ab, ca, depth - 1, budget, d0) +
-         triangle_count_integral(size, ab, b, bc, depth - 1, budget, d1) +
-         triangle_count_integral(size, ca, bc, c, depth - 1, budget, d2) +
-         triangle_count_integral(size, ab, bc, ca, depth - 1, budget, d3);
-}
-
-// The predicted triangle count, integrated over the triangulation of each surface's boundary
-// nodes. With `point_sizes` (the raw lc per boundary node), the point sizes' extension is
-// interpolated linearly in those very triangles, as the extension field will be: the count is
-// known before that field (whose point location structure is costly for huge meshes) is built.
-double predicted_triangles(const Model& model, const BoundaryMesh& boundary, const SizeField& size,
-                           const std::vector<double>* point_sizes = nullptr) {
-  double total = 0.0;
-  std::size_t budget = 4'000'000;  // rho evaluations at most, whatever the size of the mesh
-  for (const PlaneSurface& surface : model.surfaces()) {
-    LocalSurface local = local_surface(model, boundary, surface.id);
-    std::vector<Triangle> triangles = triangulate_incremental(local.points, local.loops);
-    std::size_t share = std::max<std::size_t>(budget / std::max<std::size_t>(triangles.size(), 1), 16);
-    for (const Triangle& t : triangles) {
-      std::size_t mine = share;
-      Vec2 a = local.points[t[0]], b = local.points[t[1]], c = local.points[t[2]];
-      if (point_sizes) {
-        double la = (*point_sizes)[local.global[t[0]]], lb = (*point_sizes)[local.global[t[1]]],
-               lc = (*point_sizes)[local.global[t[2]]];
-        double twice_area = cross(b - a, c - a);
-        auto rho = [&](Vec2 p) {
-          if (twice_area == 0.0) return size.at_or_nan(p, std::min({la, lb, lc}));
-          double wb = cross(p - a, c - a) / twice_area, wc = cross(b - a, p - a) / twice_area;
-          return size.at_or_nan(p, (1.0 - wb - wc) * la + wb * lb + wc * lc);
-        };
-        total += triangle_count_integral(rho, a, b, c, 24, mine);
-      } else {
-        total += triangle_count_integral([&size](Vec2 p) { return size.at_or_nan(p); }, a, b, c, 24, mine);
-      }
-    }
-  }
-  return total;
 }
 
 // What one surface's stages (2)-(4) produce, in the surface's local numbering: the boundary

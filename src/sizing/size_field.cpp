@@ -271,6 +271,25 @@ void SizeField::operator()(const Vec2* p, std::size_t n, double* out) const {
   for (std::size_t i = 0; i < n; ++i) out[i] = finish(p[i], combine(p[i], out[i], 0.0));
 }
 
+void SizeField::at_or_nan(const Vec2* p, const double* point_lc, std::size_t n, double* out) const noexcept {
+  auto one_by_one = [&] {
+    for (std::size_t i = 0; i < n; ++i) out[i] = point_lc ? at_or_nan(p[i], point_lc[i]) : at_or_nan(p[i]);
+  };
+  if ((graded_ && !point_lc) || !background_) return one_by_one();
+  try {
+    background_->values(p, n, out);
+  } catch (const Error&) {
+    return one_by_one();  // the point that fails gives NaN, the others their values, as one by one
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      out[i] = finish(p[i], combine(p[i], out[i], point_lc ? point_lc[i] : 0.0));
+    } catch (const Error&) {
+      out[i] = NAN;
+    }
+  }
+}
+
 double SizeField::at_or_nan(Vec2 p) const noexcept {
   try {
     if (graded_) {

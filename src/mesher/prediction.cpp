@@ -1,0 +1,247 @@
+// The mesher's predicted triangle count. See prediction.h.
+#include "mesher/prediction.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include "frontmesh/delaunay.h"
+
+namespace frontmesh::detail {
+
+LocalSurface local_surface(const Model& model, const BoundaryMesh& boundary, int surface_id) {
+  SurfaceBoundary sb = surface_boundary(model, boundary, surface_id);
+  LocalSurface local;
+  std::vector<std::uint32_t> local_of(boundary.nodes.size(), kNone);
+  for (const std::vector<std::uint32_t>& loop : sb.loops) {
+    std::vector<std::uint32_t> local_loop;
+    for (std::uint32_t v : loop) {
+      if (local_of[v] == kNone) {
+        local_of[v] = static_cast<std::uint32_t>(local.global.size());
+        local.global.push_back(v);
+      }
+      local_loop.push_back(local_of[v]);
+    }
+    local.loops.push_back(std::move(local_loop));
+  }
+  local.points.reserve(local.global.size());
+  for (std::uint32_t v : local.global) local.points.push_back(boundary.nodes[v]);
+  return local;
+}
+
+namespace {
+
+constexpr double kEquilateral = 0.4330127018922193;  // sqrt(3) / 4
+
+// The count density 1 / (sqrt(3)/4 rho^2) of a size (0 where the size is undefined), as the
+// integrals below compute it.
+double count_density(double h) { return h > 0.0 ? 1.0 / (kEquilateral * h * h) : 0.0; }
+
+// The integral of dA / (sqrt(3)/4 rho^2) over one triangle, by recursive splitting into four
+// where the one-point rule and the rule on the four children disagree (relative 1 %).
+// size(p) gives rho at p (NaN or <= 0 where undefined: no contribution). `centre` is the density
+// at the triangle's centroid when the caller has it (a parent's sample for this child).
+template <class Size>
+double triangle_count_integral(const Size& size, Vec2 a, Vec2 b, Vec2 c, int depth, std::size_t& budget,
+                               std::optional<double> centre = std::nullopt) {
+  auto density = [&size](Vec2 p) { return count_density(size(p)); };
+  double area = 0.5 * std::fabs(cross(b - a, c - a));
+  Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+  double coarse = area * (centre ? *centre : density((a + b + c) / 3.0));
+  // Each child's centroid, written as the child will see it (its corners in its own order), so a
+  // child's one-point rule reuses the sample: the same value as its own evaluation.
+  const double d0 = density((a + ab + ca) / 3.0), d1 = density((ab + b + bc) / 3.0),
+               d2 = density((ca + bc + c) / 3.0), d3 = density((ab + bc + ca) / 3.0);
+  double fine = 0.25 * area * (d0 + d1 + d2 + d3);
+  if (depth <= 0 || budget < 4 || std::fabs(fine - coarse) <= 0.01 * fine + 1e-3) return fine;
+  budget -= 4;
+  // The children in turn (the budget they share is spent in this order), summed left to right.
+  double sum = triangle_count_integral(size, a, ab, ca, depth - 1, budget, d0);
+  sum = sum + triangle_count_integral(size, ab, b, bc, depth - 1, budget, d1);
+  sum = sum + triangle_count_integral(size, ca, bc, c, depth - 1, budget, d2);
+  sum = sum + triangle_count_integral(size, ab, bc, ca, depth - 1, budget, d3);
+  return sum;
+}
+
+// triangle_count_integral over many top triangles at once, the same sums bit for bit, with the
+// sizes asked in batches: the trees of the recursion are first grown breadth first (a level's
+// centroids evaluated in one call of `sizes(points, roots, n, out)`, roots[i] the top triangle of
+// point i), then summed depth first with the recursion's own formulas and budgets. The growth
+// stops at a tree's share of the budget (the depth-first sum cannot split more nodes); where the
+// sum needs a node the growth did not reach, triangle_count_integral itself takes over (one size
+// at a time, through `size(root, p)`).
+class CountIntegral {
+ public:
+  struct Top {
+    Vec2 a, b, c;
+  };
+
+  // Adds each top triangle's integral to `total`, in order (as `total += integral` per triangle).
+  template <class Sizes, class Size>
+  static void add(double& total, const std::vector<Top>& tops, int depth, std::size_t share, Sizes&& sizes,
+                  Size&& size) {
+    CountIntegral integral;
+    integral.grow(tops, depth, share, sizes);
+    for (std::uint32_t r = 0; r < tops.size(); ++r) {
+      std::size_t mine = share;
+      auto one = [&size, r](Vec2 p) { return size(r, p); };
+      total += integral.sum(r, mine, one);
+    }
+  }
+
+ private:
+  struct Node {
+    Vec2 a, b, c;
+    double centre = 0.0;  // density at the centroid
+    std::array<double, 4> d{};  // densities at the children's centroids
+    std::uint32_t child = kNone;  // the first of four, or kNone
+    std::uint32_t root = 0;
+    int depth = 0;
+  };
+
+  // The four children of (a, b, c), their corners as triangle_count_integral passes them.
+  static std::array<std::array<Vec2, 3>, 4> children(Vec2 a, Vec2 b, Vec2 c) {
+    Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+    return {{{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}}};
+  }
+
+  template <class Sizes>
+  void grow(const std::vector<Top>& tops, int depth, std::size_t share, Sizes& sizes) {
+    std::vector<Vec2> points;
+    std::vector<std::uint32_t> roots;
+    std::vector<double> values;
+    auto evaluate = [&] {
+      values.resize(points.size());
+      sizes(points.data(), roots.data(), points.size(), values.data());
+      for (double& v : values) v = count_density(v);
+    };
+    // The top triangles' own centroids.
+    nodes_.reserve(tops.size());
+    for (std::uint32_t r = 0; r < tops.size(); ++r) {
+      nodes_.push_back({tops[r].a, tops[r].b, tops[r].c, 0.0, {}, kNone, r, depth});
+      points.push_back((tops[r].a + tops[r].b + tops[r].c) / 3.0);
+      roots.push_back(r);
+    }
+    evaluate();
+    for (std::size_t i = 0; i < tops.size(); ++i) nodes_[i].centre = values[i];
+    std::vector<std::size_t> splits(tops.size(), 0);  // per tree
+    std::size_t first = 0, last = nodes_.size();  // the level being evaluated
+    while (first < last) {
+      points.clear();
+      roots.clear();
+      for (std::size_t k = first; k < last; ++k) {
+        const Node& n = nodes_[k];
+        for (const std::array<Vec2, 3>& t : children(n.a, n.b, n.c)) points.push_back((t[0] + t[1] + t[2]) / 3.0);
+        roots.insert(roots.end(), 4, n.root);
+      }
+      evaluate();
+      for (std::size_t k = first; k < last; ++k) {
+        for (int j = 0; j < 4; ++j) nodes_[k].d[j] = values[4 * (k - first) + j];
+      }
+      // The next level: the nodes the depth-first sum would split, within each tree's share.
+      for (std::size_t k = first; k < last; ++k) {
+        if (!would_split(nodes_[k]) || 4 * (splits[nodes_[k].root] + 1) > share) continue;
+        ++splits[nodes_[k].root];
+        const Node n = nodes_[k];
+        nodes_[k].child = static_cast<std::uint32_t>(nodes_.size());
+        std::array<std::array<Vec2, 3>, 4> c = children(n.a, n.b, n.c);
+        for (int j = 0; j < 4; ++j) nodes_.push_back({c[j][0], c[j][1], c[j][2], n.d[j], {}, kNone, n.root, n.depth - 1});
+      }
+      first = last;
+      last = nodes_.size();
+    }
+  }
+
+  // triangle_count_integral's coarse and fine rules and its test (the budget aside).
+  static double area_of(const Node& n) { return 0.5 * std::fabs(cross(n.b - n.a, n.c - n.a)); }
+  static double fine_of(const Node& n) { return 0.25 * area_of(n) * (n.d[0] + n.d[1] + n.d[2] + n.d[3]); }
+  static bool converged(const Node& n) {
+    double coarse = area_of(n) * n.centre, fine = fine_of(n);
+    return std::fabs(fine - coarse) <= 0.01 * fine + 1e-3;
+  }
+  static bool would_split(const Node& n) { return n.depth > 0 && !converged(n); }
+
+  template <class Size>
+  double sum(std::uint32_t k, std::size_t& budget, Size& size) const {
+    const Node& n = nodes_[k];
+    double fine = fine_of(n);
+    if (n.depth <= 0 || budget < 4 || converged(n)) return fine;
+    budget -= 4;
+    if (n.child == kNone) {
+      // Beyond what was grown: the recursion itself, from the children's known centroids.
+      std::array<std::array<Vec2, 3>, 4> c = children(n.a, n.b, n.c);
+      double s = 0.0;
+      for (int j = 0; j < 4; ++j) {
+        double part = triangle_count_integral(size, c[j][0], c[j][1], c[j][2], n.depth - 1, budget, n.d[j]);
+        s = j == 0 ? part : s + part;
+      }
+      return s;
+    }
+    double s = 0.0;
+    for (std::uint32_t j = 0; j < 4; ++j) {
+      double part = sum(n.child + j, budget, size);
+      s = j == 0 ? part : s + part;
+    }
+    return s;
+  }
+
+  std::vector<Node> nodes_;
+};
+
+}  // namespace
+
+double predicted_triangles(const Model& model, const BoundaryMesh& boundary, const SizeField& size,
+                           const std::vector<double>* point_sizes, SizeQueries queries) {
+  double total = 0.0;
+  std::size_t budget = 4'000'000;  // rho evaluations at most, whatever the size of the mesh
+  for (const PlaneSurface& surface : model.surfaces()) {
+    LocalSurface local = local_surface(model, boundary, surface.id);
+    std::vector<Triangle> triangles = triangulate_incremental(local.points, local.loops);
+    std::size_t share = std::max<std::size_t>(budget / std::max<std::size_t>(triangles.size(), 1), 16);
+    std::vector<CountIntegral::Top> tops;
+    // Per top triangle, the point sizes at its corners and twice its area (the interpolation).
+    struct Corners {
+      double la, lb, lc, twice_area;
+    };
+    std::vector<Corners> corners;
+    for (const Triangle& t : triangles) {
+      Vec2 a = local.points[t[0]], b = local.points[t[1]], c = local.points[t[2]];
+      tops.push_back({a, b, c});
+      if (point_sizes) {
+        corners.push_back({(*point_sizes)[local.global[t[0]]], (*point_sizes)[local.global[t[1]]],
+                           (*point_sizes)[local.global[t[2]]], cross(b - a, c - a)});
+      }
+    }
+    // The point size at p interpolated in top triangle r (as the extension field will).
+    auto point_lc = [&](std::uint32_t r, Vec2 p) {
+      const Corners& k = corners[r];
+      const CountIntegral::Top& t = tops[r];
+      if (k.twice_area == 0.0) return std::min({k.la, k.lb, k.lc});
+      double wb = cross(p - t.a, t.c - t.a) / k.twice_area, wc = cross(t.b - t.a, p - t.a) / k.twice_area;
+      return (1.0 - wb - wc) * k.la + wb * k.lb + wc * k.lc;
+    };
+    std::vector<double> lcs;
+    auto sizes = [&](const Vec2* p, const std::uint32_t* roots, std::size_t n, double* out) {
+      if (!point_sizes) return size.at_or_nan(p, nullptr, n, out);
+      lcs.resize(n);
+      for (std::size_t i = 0; i < n; ++i) lcs[i] = point_lc(roots[i], p[i]);
+      size.at_or_nan(p, lcs.data(), n, out);
+    };
+    auto one = [&](std::uint32_t r, Vec2 p) {
+      return point_sizes ? size.at_or_nan(p, point_lc(r, p)) : size.at_or_nan(p);
+    };
+    if (queries == SizeQueries::batched) {
+      CountIntegral::add(total, tops, 24, share, sizes, one);
+      continue;
+    }
+    for (std::uint32_t r = 0; r < tops.size(); ++r) {
+      std::size_t mine = share;
+      total += triangle_count_integral([&one, r](Vec2 p) { return one(r, p); }, tops[r].a, tops[r].b, tops[r].c, 24,
+                                       mine);
+    }
+  }
+  return total;
+}
+
+}  // namespace frontmesh::detail
