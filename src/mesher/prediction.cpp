@@ -78,15 +78,30 @@ class CountIntegral {
   };
 
   // Adds each top triangle's integral to `total`, in order (as `total += integral` per triangle).
+  // The top triangles are taken kGroup at a time, so that the grown trees stay small (a few
+  // thousand nodes on the shared cases) while a level still makes batches of hundreds of points.
   template <class Sizes, class Size>
   static void add(double& total, const std::vector<Top>& tops, int depth, std::size_t share, Sizes&& sizes,
                   Size&& size) {
-    CountIntegral integral;
-    integral.grow(tops, depth, share, sizes);
-    for (std::uint32_t r = 0; r < tops.size(); ++r) {
-      std::size_t mine = share;
-      auto one = [&size, r](Vec2 p) { return size(r, p); };
-      total += integral.sum(r, mine, one);
+    constexpr std::size_t kGroup = 128;
+    std::vector<std::uint32_t> shifted;  // a batch's roots in the callers' numbering
+    for (std::size_t first = 0; first < tops.size(); first += kGroup) {
+      const std::uint32_t offset = static_cast<std::uint32_t>(first);
+      std::vector<Top> group(tops.begin() + static_cast<std::ptrdiff_t>(first),
+                             tops.begin() + static_cast<std::ptrdiff_t>(std::min(tops.size(), first + kGroup)));
+      // The group's tree roots are numbered from 0; the callers' from the first top triangle.
+      auto group_sizes = [&](const Vec2* p, const std::uint32_t* roots, std::size_t n, double* out) {
+        shifted.assign(roots, roots + n);
+        for (std::uint32_t& r : shifted) r += offset;
+        sizes(p, shifted.data(), n, out);
+      };
+      CountIntegral integral;
+      integral.grow(group, depth, share, group_sizes);
+      for (std::uint32_t r = 0; r < group.size(); ++r) {
+        std::size_t mine = share;
+        auto one = [&size, r, offset](Vec2 p) { return size(r + offset, p); };
+        total += integral.sum(r, mine, one);
+      }
     }
   }
 
@@ -139,9 +154,12 @@ class CountIntegral {
       for (std::size_t k = first; k < last; ++k) {
         for (int j = 0; j < 4; ++j) nodes_[k].d[j] = values[4 * (k - first) + j];
       }
-      // The next level: the nodes the depth-first sum would split, within each tree's share.
+      // The next level: the nodes the depth-first sum would split, within each tree's share and
+      // the group's node limit.
       for (std::size_t k = first; k < last; ++k) {
-        if (!would_split(nodes_[k]) || 4 * (splits[nodes_[k].root] + 1) > share) continue;
+        if (!would_split(nodes_[k]) || 4 * (splits[nodes_[k].root] + 1) > share || nodes_.size() + 4 > kMaxNodes) {
+          continue;
+        }
         ++splits[nodes_[k].root];
         const Node n = nodes_[k];
         nodes_[k].child = static_cast<std::uint32_t>(nodes_.size());
@@ -185,6 +203,10 @@ class CountIntegral {
     }
     return s;
   }
+
+  // At most this many nodes are grown per group (about 7 MB); beyond, the depth-first sum asks
+  // the sizes one at a time. The shared cases stay far below (about 16,000 per group at 1e6).
+  static constexpr std::size_t kMaxNodes = std::size_t{1} << 16;
 
   std::vector<Node> nodes_;
 };

@@ -20,8 +20,9 @@ struct LocalSurface {
 
 LocalSurface local_surface(const Model& model, const BoundaryMesh& boundary, int surface_id);
 
-// How predicted_triangles asks for the sizes: in batches (breadth first, then summed depth first)
-// or one at a time (the plain recursion); both give the same count, bit for bit.
+// How predicted_triangles asks for the sizes: in batches (the trees grown breadth first for 128
+// top triangles at a time, at most 65,536 nodes of about 100 bytes, then summed depth first) or
+// one at a time (the plain recursion); both give the same count, bit for bit.
 enum class SizeQueries { batched, one_by_one };
 
 // The predicted triangle count, the integral of dA / (sqrt(3)/4 rho^2), integrated over the

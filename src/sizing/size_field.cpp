@@ -261,13 +261,18 @@ double SizeField::operator()(Vec2 p) const {
 }
 
 void SizeField::operator()(const Vec2* p, std::size_t n, double* out) const {
-  if (graded_ || !background_) {
+  auto one_by_one = [&] {
     for (std::size_t i = 0; i < n; ++i) out[i] = (*this)(p[i]);
-    return;
-  }
+  };
+  if (graded_ || !background_) return one_by_one();
   // The background's values first (fields are pure functions of the point, so the order in which
-  // they are asked does not change them), then the rest point by point, in order.
-  background_->values(p, n, out);
+  // they are asked does not change them), then the rest point by point, in order. A background
+  // that throws: one by one, so that the error is the first point's, as it would be.
+  try {
+    background_->values(p, n, out);
+  } catch (...) {
+    return one_by_one();
+  }
   for (std::size_t i = 0; i < n; ++i) out[i] = finish(p[i], combine(p[i], out[i], 0.0));
 }
 

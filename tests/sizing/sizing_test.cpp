@@ -137,6 +137,35 @@ Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
   } catch (const InvalidSizeField& e) {
     EXPECT_EQ(std::string(e.what()), one_by_one);
   }
+  // A field that throws at a later point than the first bad size: still the first point's error.
+  SizeOverrides throwing;
+  throwing.gradation = 0.0;
+  throwing.field = make_function_field([](Vec2 p) {
+    if (p.x > 1.6) throw InvalidSizeField("the field cannot be evaluated there");
+    return 1.0 - p.x;
+  });
+  SizeField late = SizeField::from_model(model_with(""), throwing);
+  std::string late_one_by_one;
+  try {
+    for (Vec2 p : row) (void)late(p);
+  } catch (const InvalidSizeField& e) {
+    late_one_by_one = e.what();
+  }
+  EXPECT_NE(late_one_by_one.find("-0.5"), std::string::npos) << late_one_by_one;  // the size at x = 1.5
+  try {
+    late(row.data(), row.size(), out.data());
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidSizeField& e) {
+    EXPECT_EQ(std::string(e.what()), late_one_by_one);
+  }
+  // at_or_nan gives NaN at both points, the values elsewhere.
+  late.at_or_nan(row.data(), nullptr, row.size(), out.data());
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    double single = late.at_or_nan(row[i]);
+    EXPECT_TRUE(out[i] == single || (std::isnan(out[i]) && std::isnan(single))) << i;
+  }
+  EXPECT_TRUE(std::isnan(out[2]) && std::isnan(out[3]));
+  EXPECT_EQ(out[1], 0.5);
 }
 
 TEST(SizeField, PointSizesAlongCurvesAndFieldMinimum) {
