@@ -15,8 +15,8 @@ each part (the functions of the part's source files, inlined code included) and,
 mesh (byte for byte). Instructions are not time: memory-bound code (the smoothing at 1e7) gains
 less time than instructions.
 
-A run costs about 40 times the plain run (1e5: about 20 s; 1e6: about 3 minutes). Needs valgrind
-(Debian package valgrind).
+A binary's run under cachegrind costs about 20 to 40 times the plain run (1e5: about 8 s; 1e6:
+about 3 minutes). Needs valgrind (Debian package valgrind).
 """
 import argparse
 import filecmp

@@ -38,29 +38,42 @@ constexpr double kEquilateral = 0.4330127018922193;  // sqrt(3) / 4
 // integrals below compute it.
 double count_density(double h) { return h > 0.0 ? 1.0 / (kEquilateral * h * h) : 0.0; }
 
+using Corners = std::array<Vec2, 3>;
+
+// The four children of (a, b, c), each with its corners in its own order, so that a child's
+// centroid is computed the same way by its parent (which samples it) and by itself.
+std::array<Corners, 4> children(Vec2 a, Vec2 b, Vec2 c) {
+  Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+  return {{{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}}};
+}
+Vec2 centroid(const Corners& t) { return (t[0] + t[1] + t[2]) / 3.0; }
+double area_of(Vec2 a, Vec2 b, Vec2 c) { return 0.5 * std::fabs(cross(b - a, c - a)); }
+// The four children's rule (from their centroids' densities d) and the test that stops the
+// splitting: it agrees with the one-point rule `coarse` to 1 % (or a thousandth of a triangle).
+double fine_rule(double area, const std::array<double, 4>& d) { return 0.25 * area * (d[0] + d[1] + d[2] + d[3]); }
+bool settled(double fine, double coarse) { return std::fabs(fine - coarse) <= 0.01 * fine + 1e-3; }
+
 // The integral of dA / (sqrt(3)/4 rho^2) over one triangle, by recursive splitting into four
-// where the one-point rule and the rule on the four children disagree (relative 1 %).
+// where the one-point rule and the rule on the four children disagree.
 // size(p) gives rho at p (NaN or <= 0 where undefined: no contribution). `centre` is the density
 // at the triangle's centroid when the caller has it (a parent's sample for this child).
 template <class Size>
 double triangle_count_integral(const Size& size, Vec2 a, Vec2 b, Vec2 c, int depth, std::size_t& budget,
                                std::optional<double> centre = std::nullopt) {
   auto density = [&size](Vec2 p) { return count_density(size(p)); };
-  double area = 0.5 * std::fabs(cross(b - a, c - a));
-  Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
-  double coarse = area * (centre ? *centre : density((a + b + c) / 3.0));
-  // Each child's centroid, written as the child will see it (its corners in its own order), so a
-  // child's one-point rule reuses the sample: the same value as its own evaluation.
-  const double d0 = density((a + ab + ca) / 3.0), d1 = density((ab + b + bc) / 3.0),
-               d2 = density((ca + bc + c) / 3.0), d3 = density((ab + bc + ca) / 3.0);
-  double fine = 0.25 * area * (d0 + d1 + d2 + d3);
-  if (depth <= 0 || budget < 4 || std::fabs(fine - coarse) <= 0.01 * fine + 1e-3) return fine;
+  const std::array<Corners, 4> kids = children(a, b, c);
+  double area = area_of(a, b, c);
+  double coarse = area * (centre ? *centre : density(centroid({a, b, c})));
+  std::array<double, 4> d;
+  for (int j = 0; j < 4; ++j) d[j] = density(centroid(kids[j]));
+  double fine = fine_rule(area, d);
+  if (depth <= 0 || budget < 4 || settled(fine, coarse)) return fine;
   budget -= 4;
   // The children in turn (the budget they share is spent in this order), summed left to right.
-  double sum = triangle_count_integral(size, a, ab, ca, depth - 1, budget, d0);
-  sum = sum + triangle_count_integral(size, ab, b, bc, depth - 1, budget, d1);
-  sum = sum + triangle_count_integral(size, ca, bc, c, depth - 1, budget, d2);
-  sum = sum + triangle_count_integral(size, ab, bc, ca, depth - 1, budget, d3);
+  double sum = triangle_count_integral(size, kids[0][0], kids[0][1], kids[0][2], depth - 1, budget, d[0]);
+  for (int j = 1; j < 4; ++j) {
+    sum = sum + triangle_count_integral(size, kids[j][0], kids[j][1], kids[j][2], depth - 1, budget, d[j]);
+  }
   return sum;
 }
 
@@ -87,8 +100,7 @@ class CountIntegral {
     std::vector<std::uint32_t> shifted;  // a batch's roots in the callers' numbering
     for (std::size_t first = 0; first < tops.size(); first += kGroup) {
       const std::uint32_t offset = static_cast<std::uint32_t>(first);
-      std::vector<Top> group(tops.begin() + static_cast<std::ptrdiff_t>(first),
-                             tops.begin() + static_cast<std::ptrdiff_t>(std::min(tops.size(), first + kGroup)));
+      const std::size_t count = std::min(kGroup, tops.size() - first);
       // The group's tree roots are numbered from 0; the callers' from the first top triangle.
       auto group_sizes = [&](const Vec2* p, const std::uint32_t* roots, std::size_t n, double* out) {
         shifted.assign(roots, roots + n);
@@ -96,8 +108,8 @@ class CountIntegral {
         sizes(p, shifted.data(), n, out);
       };
       CountIntegral integral;
-      integral.grow(group, depth, share, group_sizes);
-      for (std::uint32_t r = 0; r < group.size(); ++r) {
+      integral.grow(tops.data() + first, count, depth, share, group_sizes);
+      for (std::uint32_t r = 0; r < count; ++r) {
         std::size_t mine = share;
         auto one = [&size, r, offset](Vec2 p) { return size(r + offset, p); };
         total += integral.sum(r, mine, one);
@@ -115,14 +127,8 @@ class CountIntegral {
     int depth = 0;
   };
 
-  // The four children of (a, b, c), their corners as triangle_count_integral passes them.
-  static std::array<std::array<Vec2, 3>, 4> children(Vec2 a, Vec2 b, Vec2 c) {
-    Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
-    return {{{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}}};
-  }
-
   template <class Sizes>
-  void grow(const std::vector<Top>& tops, int depth, std::size_t share, Sizes& sizes) {
+  void grow(const Top* tops, std::size_t count, int depth, std::size_t share, Sizes& sizes) {
     std::vector<Vec2> points;
     std::vector<std::uint32_t> roots;
     std::vector<double> values;
@@ -132,22 +138,22 @@ class CountIntegral {
       for (double& v : values) v = count_density(v);
     };
     // The top triangles' own centroids.
-    nodes_.reserve(tops.size());
-    for (std::uint32_t r = 0; r < tops.size(); ++r) {
+    nodes_.reserve(count);
+    for (std::uint32_t r = 0; r < count; ++r) {
       nodes_.push_back({tops[r].a, tops[r].b, tops[r].c, 0.0, {}, kNone, r, depth});
-      points.push_back((tops[r].a + tops[r].b + tops[r].c) / 3.0);
+      points.push_back(centroid({tops[r].a, tops[r].b, tops[r].c}));
       roots.push_back(r);
     }
     evaluate();
-    for (std::size_t i = 0; i < tops.size(); ++i) nodes_[i].centre = values[i];
-    std::vector<std::size_t> splits(tops.size(), 0);  // per tree
+    for (std::size_t i = 0; i < count; ++i) nodes_[i].centre = values[i];
+    std::vector<std::size_t> splits(count, 0);  // per tree
     std::size_t first = 0, last = nodes_.size();  // the level being evaluated
     while (first < last) {
       points.clear();
       roots.clear();
       for (std::size_t k = first; k < last; ++k) {
         const Node& n = nodes_[k];
-        for (const std::array<Vec2, 3>& t : children(n.a, n.b, n.c)) points.push_back((t[0] + t[1] + t[2]) / 3.0);
+        for (const Corners& t : children(n.a, n.b, n.c)) points.push_back(centroid(t));
         roots.insert(roots.end(), 4, n.root);
       }
       evaluate();
@@ -163,21 +169,18 @@ class CountIntegral {
         ++splits[nodes_[k].root];
         const Node n = nodes_[k];
         nodes_[k].child = static_cast<std::uint32_t>(nodes_.size());
-        std::array<std::array<Vec2, 3>, 4> c = children(n.a, n.b, n.c);
-        for (int j = 0; j < 4; ++j) nodes_.push_back({c[j][0], c[j][1], c[j][2], n.d[j], {}, kNone, n.root, n.depth - 1});
+        for (int j = 0; const Corners& t : children(n.a, n.b, n.c)) {
+          nodes_.push_back({t[0], t[1], t[2], n.d[j++], {}, kNone, n.root, n.depth - 1});
+        }
       }
       first = last;
       last = nodes_.size();
     }
   }
 
-  // triangle_count_integral's coarse and fine rules and its test (the budget aside).
-  static double area_of(const Node& n) { return 0.5 * std::fabs(cross(n.b - n.a, n.c - n.a)); }
-  static double fine_of(const Node& n) { return 0.25 * area_of(n) * (n.d[0] + n.d[1] + n.d[2] + n.d[3]); }
-  static bool converged(const Node& n) {
-    double coarse = area_of(n) * n.centre, fine = fine_of(n);
-    return std::fabs(fine - coarse) <= 0.01 * fine + 1e-3;
-  }
+  // triangle_count_integral's rules and test (the budget aside).
+  static double fine_of(const Node& n) { return fine_rule(area_of(n.a, n.b, n.c), n.d); }
+  static bool converged(const Node& n) { return settled(fine_of(n), area_of(n.a, n.b, n.c) * n.centre); }
   static bool would_split(const Node& n) { return n.depth > 0 && !converged(n); }
 
   template <class Size>
@@ -186,26 +189,21 @@ class CountIntegral {
     double fine = fine_of(n);
     if (n.depth <= 0 || budget < 4 || converged(n)) return fine;
     budget -= 4;
-    if (n.child == kNone) {
-      // Beyond what was grown: the recursion itself, from the children's known centroids.
-      std::array<std::array<Vec2, 3>, 4> c = children(n.a, n.b, n.c);
-      double s = 0.0;
-      for (int j = 0; j < 4; ++j) {
-        double part = triangle_count_integral(size, c[j][0], c[j][1], c[j][2], n.depth - 1, budget, n.d[j]);
-        s = j == 0 ? part : s + part;
-      }
-      return s;
-    }
-    double s = 0.0;
-    for (std::uint32_t j = 0; j < 4; ++j) {
-      double part = sum(n.child + j, budget, size);
-      s = j == 0 ? part : s + part;
-    }
+    // The children in turn, summed left to right as the recursion does; beyond what was grown,
+    // the recursion itself, from the children's known centroid densities.
+    const std::array<Corners, 4> kids = children(n.a, n.b, n.c);
+    auto child = [&](std::uint32_t j) {
+      if (n.child != kNone) return sum(n.child + j, budget, size);
+      return triangle_count_integral(size, kids[j][0], kids[j][1], kids[j][2], n.depth - 1, budget, n.d[j]);
+    };
+    double s = child(0);
+    for (std::uint32_t j = 1; j < 4; ++j) s = s + child(j);
     return s;
   }
 
   // At most this many nodes are grown per group (about 7 MB); beyond, the depth-first sum asks
-  // the sizes one at a time. The shared cases stay far below (about 16,000 per group at 1e6).
+  // the sizes one at a time. The NACA case stays below it (at 1e6: 16,300 nodes per group on
+  // average, 39,600 at most).
   static constexpr std::size_t kMaxNodes = std::size_t{1} << 16;
 
   std::vector<Node> nodes_;
