@@ -33,14 +33,25 @@ constexpr double kAlphaNorm = 3.4641016151377544;  // 2 sqrt(3)
 // use p - b and p - c only: b - p is exactly -(p - b) in IEEE arithmetic, so cross(b - p, c - p)
 // is exactly cross(p - b, p - c), and c.x - b.x exactly -(b - c).x; the values are those of the
 // formulas written out.
+//
+// The coordinates are kept as separate arrays (x apart from y), and a trial position is measured
+// in three loops: the per-triangle formulas, independent from triangle to triangle, so that the
+// compiler computes two triangles at once in the packed SSE2 instructions (the same IEEE
+// operations on each lane, so the same values); then the orientation checks; then the sums and
+// the minimum, in triangle order as before. The arrays are filled to an even length (the last
+// triangle repeated), so the packed loop has no odd remainder; the copy is never summed.
 struct Star {
   static constexpr int kCapacity = 64;
-  std::array<Vec2, kCapacity> b, c;
-  std::array<Vec2, kCapacity> rim;       // b - c
-  std::array<double, kCapacity> rim2;    // |b - c|^2
+  alignas(16) std::array<double, kCapacity> bx, by, cx, cy;
+  alignas(16) std::array<double, kCapacity> rim_x, rim_y;  // b - c
+  alignas(16) std::array<double, kCapacity> rim2;          // |b - c|^2
   int size = 0;
+  int padded = 0;              // size rounded up to even
   double shortest = INFINITY;  // shortest edge from the vertex
   double mean_square = 0.0;    // mean squared length of the edges from the vertex
+
+  Vec2 b(int i) const { return {bx[i], by[i]}; }
+  Vec2 c(int i) const { return {cx[i], cy[i]}; }
 
   bool gather(const HalfEdgeMesh& mesh, std::uint32_t v) {
     size = 0;
@@ -53,15 +64,32 @@ struct Star {
         fits = false;
         return;
       }
-      b[size] = mesh.point(mesh.target(e));
-      c[size] = mesh.point(mesh.origin(HalfEdgeMesh::prev(e)));
-      rim[size] = b[size] - c[size];
-      rim2[size] = norm2(rim[size]);
-      double square = norm2(p - b[size]);
+      const Vec2 pb = mesh.point(mesh.target(e)), pc = mesh.point(mesh.origin(HalfEdgeMesh::prev(e)));
+      const Vec2 rim = pb - pc;
+      bx[size] = pb.x;
+      by[size] = pb.y;
+      cx[size] = pc.x;
+      cy[size] = pc.y;
+      rim_x[size] = rim.x;
+      rim_y[size] = rim.y;
+      rim2[size] = norm2(rim);
+      double square = norm2(p - pb);
       shortest_square = std::min(shortest_square, square);
       mean_square += square;
       ++size;
     });
+    padded = size;
+    if (size % 2 == 1) {
+      const int last = size - 1;
+      bx[size] = bx[last];
+      by[size] = by[last];
+      cx[size] = cx[last];
+      cy[size] = cy[last];
+      rim_x[size] = rim_x[last];
+      rim_y[size] = rim_y[last];
+      rim2[size] = rim2[last];
+      ++padded;
+    }
     // One square root: it is monotonic and correctly rounded, so this is the shortest distance.
     shortest = std::sqrt(shortest_square);
     if (size > 0) mean_square /= size;
@@ -76,36 +104,60 @@ struct Star {
     return orientation(p, b, c) == Sign::positive;
   }
 
+  // Every triangle (v at p, b, c) is counter-clockwise, given its doubled areas and sums of
+  // squared edge lengths. First the plain comparisons, which decide for almost every trial; from
+  // the first area within its error bound on, ccw() decides.
+  bool all_ccw(Vec2 p, const double* a2, const double* sq) const {
+    int i = 0;
+    while (i < size && a2[i] > 1e-14 * sq[i]) ++i;
+    for (; i < size; ++i) {
+      if (!ccw(p, b(i), c(i), a2[i], sq[i])) return false;
+    }
+    return true;
+  }
+
   // The worst alpha of the star with the vertex at p, or -1 if a triangle would not be
   // counter-clockwise.
   double worst(Vec2 p) const {
-    double w = INFINITY;
-    for (int i = 0; i < size; ++i) {
-      Vec2 pb = p - b[i], pc = p - c[i];
-      double a2 = cross(pb, pc);  // = cross(b - p, c - p)
-      double sq = norm2(pb) + rim2[i] + norm2(pc);
-      if (!ccw(p, b[i], c[i], a2, sq)) return -1.0;
-      w = std::min(w, kAlphaNorm * a2 / sq);
+    alignas(16) double a2[kCapacity], sq[kCapacity], alpha[kCapacity];
+    for (int i = 0; i < padded; ++i) {
+      const double pbx = p.x - bx[i], pby = p.y - by[i], pcx = p.x - cx[i], pcy = p.y - cy[i];
+      const double area2 = pbx * pcy - pby * pcx;  // = cross(b - p, c - p)
+      const double squares = (pbx * pbx + pby * pby) + rim2[i] + (pcx * pcx + pcy * pcy);
+      a2[i] = area2;
+      sq[i] = squares;
+      alpha[i] = kAlphaNorm * area2 / squares;
     }
+    if (!all_ccw(p, a2, sq)) return -1.0;
+    double w = INFINITY;
+    for (int i = 0; i < size; ++i) w = std::min(w, alpha[i]);
     return w;
   }
 
   // The mean and the worst alpha with the vertex at p, and the mean's gradient; false if a
   // triangle would not be counter-clockwise.
   bool measure(Vec2 p, double& mean, double& worst_alpha, Vec2& gradient) const {
+    alignas(16) double a2[kCapacity], sq[kCapacity], alpha[kCapacity], gx[kCapacity], gy[kCapacity];
+    for (int i = 0; i < padded; ++i) {
+      const double pbx = p.x - bx[i], pby = p.y - by[i], pcx = p.x - cx[i], pcy = p.y - cy[i];
+      const double area2 = pbx * pcy - pby * pcx;  // = cross(b - p, c - p)
+      const double squares = (pbx * pbx + pby * pby) + rim2[i] + (pcx * pcx + pcy * pcy);
+      a2[i] = area2;
+      sq[i] = squares;
+      alpha[i] = kAlphaNorm * area2 / squares;
+      // d(a2)/dp = (b.y - c.y, c.x - b.x); d(sq)/dp = 2 (p - b) + 2 (p - c)
+      const double scale = kAlphaNorm / (squares * squares);
+      gx[i] = scale * (squares * rim_y[i] - (2.0 * area2) * (pbx + pcx));
+      gy[i] = scale * (squares * -rim_x[i] - (2.0 * area2) * (pby + pcy));
+    }
+    if (!all_ccw(p, a2, sq)) return false;
     double sum = 0.0, w = INFINITY;
     Vec2 g{0, 0};
     for (int i = 0; i < size; ++i) {
-      Vec2 pb = p - b[i], pc = p - c[i];
-      double a2 = cross(pb, pc);  // = cross(b - p, c - p)
-      double sq = norm2(pb) + rim2[i] + norm2(pc);
-      if (!ccw(p, b[i], c[i], a2, sq)) return false;
-      double alpha = kAlphaNorm * a2 / sq;
-      sum += alpha;
-      w = std::min(w, alpha);
-      // d(a2)/dp = (b.y - c.y, c.x - b.x); d(sq)/dp = 2 (p - b) + 2 (p - c)
-      Vec2 da2{rim[i].y, -rim[i].x};
-      g += (kAlphaNorm / (sq * sq)) * (sq * da2 - (2.0 * a2) * (pb + pc));
+      sum += alpha[i];
+      w = std::min(w, alpha[i]);
+      g.x += gx[i];
+      g.y += gy[i];
     }
     mean = sum / size;
     worst_alpha = w;
@@ -190,14 +242,14 @@ Vec2 smoothing_target(const Star& star, Vec2 p, SmoothTarget rule, const SizeFie
   double weight = 0.0;
   switch (rule) {
     case SmoothTarget::centroid:
-      for (int i = 0; i < star.size; ++i) sum += star.b[i];
+      for (int i = 0; i < star.size; ++i) sum += star.b(i);
       weight = star.size;
       break;
     case SmoothTarget::odt:
       // Optimal Delaunay triangulation (Chen and Xu): the area-weighted mean of the circumcentres.
       for (int i = 0; i < star.size; ++i) {
-        double area = 0.5 * cross(star.b[i] - p, star.c[i] - p);
-        sum += area * circumcentre(p, star.b[i], star.c[i]);
+        double area = 0.5 * cross(star.b(i) - p, star.c(i) - p);
+        sum += area * circumcentre(p, star.b(i), star.c(i));
         weight += area;
       }
       break;
@@ -211,9 +263,9 @@ Vec2 smoothing_target(const Star& star, Vec2 p, SmoothTarget rule, const SizeFie
         return 1.0 / (h * h * h * h);
       };
       for (int i = 0; i < star.size; ++i) {
-        Vec2 u = circumcentre(p, star.b[i], star.c[i]);
+        Vec2 u = circumcentre(p, star.b(i), star.c(i));
         int j = (i + 1) % star.size;
-        Vec2 w = circumcentre(p, star.b[j], star.c[j]);
+        Vec2 w = circumcentre(p, star.b(j), star.c(j));
         Vec2 g = (p + u + w) / 3.0;
         double area = 0.5 * cross(u - p, w - p) * density(g);
         sum += area * g;
