@@ -167,7 +167,9 @@ void QuadIndex::insert_segment(std::uint32_t id, Vec2 a, Vec2 b) {
   int length = 0;
   std::uint32_t leaf = locate(mid, path, &length);
   float reach = static_cast<float>(0.5 * std::max(std::fabs(b.x - a.x), std::fabs(b.y - a.y)) * 1.0001 + 1e-300);
-  for (int i = 0; i < length; ++i) nodes_[path[i]].reach = std::max(nodes_[path[i]].reach, reach);
+  // From the leaf up: a node's reach is never below a descendant's (every update raises a whole
+  // path from the root), so the first node already reaching that far ends the update.
+  for (int i = length - 1; i >= 0 && nodes_[path[i]].reach < reach; --i) nodes_[path[i]].reach = reach;
   Node& n = nodes_[leaf];
   segment_next_[id] = n.segment_head;
   segment_prev_[id] = kNone;

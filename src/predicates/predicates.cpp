@@ -27,6 +27,7 @@
 // -ffast-math, and -ffp-contract=off (the top-level CMake adds it to every target).
 #include "frontmesh/predicates.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -292,13 +293,18 @@ inline bool lex_less(Vec2 p, Vec2 q) {
 }  // namespace
 
 bool segments_intersect(Vec2 p, Vec2 q, Vec2 r, Vec2 s) {
+  // Boxes apart (comparisons of the inputs, so exact): the segments, which lie in their boxes,
+  // are apart. Most pairs the mesher asks about end here.
+  if (std::max(p.x, q.x) < std::min(r.x, s.x) || std::max(r.x, s.x) < std::min(p.x, q.x) ||
+      std::max(p.y, q.y) < std::min(r.y, s.y) || std::max(r.y, s.y) < std::min(p.y, q.y)) {
+    return false;
+  }
+  // Both ends of one segment strictly on the same side of the other's line: apart.
   const Sign r_side = orientation(p, q, r);
   const Sign s_side = orientation(p, q, s);
+  if (r_side != Sign::zero && r_side == s_side) return false;
   const Sign p_side = orientation(r, s, p);
   const Sign q_side = orientation(r, s, q);
-
-  // Both ends of one segment strictly on the same side of the other's line: apart.
-  if (r_side != Sign::zero && r_side == s_side) return false;
   if (p_side != Sign::zero && p_side == q_side) return false;
 
   if (r_side == Sign::zero && s_side == Sign::zero && p_side == Sign::zero &&
