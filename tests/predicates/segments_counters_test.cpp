@@ -25,6 +25,11 @@ TEST(Segments, Disjoint) {
   EXPECT_FALSE(segments_intersect({0, 0}, {1, 0}, {0, 1}, {1, 1}));  // parallel
   EXPECT_FALSE(segments_intersect({0, 0}, {1, 1}, {3, 0}, {2, 1}));  // lines cross outside
   EXPECT_FALSE(segments_cross_properly({0, 0}, {1, 1}, {3, 0}, {2, 1}));
+  // Boxes apart by one ulp, and boxes that touch at a corner while the segments do not: both are
+  // apart (the first is decided by the boxes alone, the second by the orientations).
+  EXPECT_FALSE(segments_intersect({0, 0}, {1, 1}, {std::nextafter(1.0, 2.0), 1}, {2, 3}));
+  EXPECT_FALSE(segments_intersect({0, 0}, {1, 1}, {1, 0}, {2, -1}));
+  EXPECT_TRUE(segments_intersect({0, 0}, {1, 1}, {1, 1}, {2, 0}));  // the boxes' corner is on both
 }
 
 TEST(Segments, TouchingAtEndPoints) {
