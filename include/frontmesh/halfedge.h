@@ -53,6 +53,18 @@ class HalfEdgeMesh {
 
   // Counter-clockwise triangles.
   std::vector<std::array<std::uint32_t, 3>> triangles() const;
+  // For triangles(): [t][k] is the triangle across the edge opposite to corner k, or kNone where
+  // that edge has no twin (Mesh::neighbours' convention), read off the twins.
+  std::vector<std::array<std::uint32_t, 3>> triangle_neighbours() const;
+
+  // The points, triangles() and triangle_neighbours(), moved out: each array of the mesh is
+  // released as soon as it has been read, so the peak is the mesh and one array of triangles
+  // (as for triangles() alone). The mesh is left empty.
+  struct Parts {
+    std::vector<Vec2> points;
+    std::vector<std::array<std::uint32_t, 3>> triangles, neighbours;
+  };
+  Parts take();
 
   // Flips the edge of e (it must have a twin): triangles (a, b, c) and (b, a, d) become
   // (c, a, d) and (d, b, c). The caller makes sure the quadrilateral a d b c is convex.

@@ -65,6 +65,32 @@ std::vector<std::array<std::uint32_t, 3>> HalfEdgeMesh::triangles() const {
   return out;
 }
 
+std::vector<std::array<std::uint32_t, 3>> HalfEdgeMesh::triangle_neighbours() const {
+  // Half-edge 3 t + j runs from corner j to corner j + 1: it is the edge opposite to corner j + 2.
+  // (Sized by the twins: take() calls it after releasing the origins.)
+  std::vector<std::array<std::uint32_t, 3>> out(twin_.size() / 3);
+  for (std::uint32_t t = 0; t < out.size(); ++t) {
+    for (std::uint32_t j = 0; j < 3; ++j) {
+      const std::uint32_t f = twin_[3 * t + j];
+      out[t][(j + 2) % 3] = f == kNone ? kNone : f / 3;
+    }
+  }
+  return out;
+}
+
+HalfEdgeMesh::Parts HalfEdgeMesh::take() {
+  Parts parts;
+  parts.triangles = triangles();
+  std::vector<std::uint32_t>().swap(origin_);
+  std::vector<std::uint32_t>().swap(outgoing_);
+  std::vector<std::uint8_t>().swap(boundary_vertex_);
+  parts.neighbours = triangle_neighbours();
+  std::vector<std::uint32_t>().swap(twin_);
+  parts.points = std::move(points_);
+  points_.clear();
+  return parts;
+}
+
 void HalfEdgeMesh::flip(std::uint32_t e) {
   std::uint32_t f = twin_[e];
   FRONTMESH_ASSERT(f != kNone);

@@ -68,6 +68,9 @@ struct SurfaceResult {
   std::size_t boundary_count = 0;
   std::vector<Vec2> points;
   std::vector<Triangle> triangles;
+  // Per triangle, the triangle of this surface across each edge (Mesh::neighbours' convention,
+  // local ids, kNone on the surface's boundary); empty when not smoothed (no half-edges to read).
+  std::vector<Triangle> neighbours;
   std::size_t interior_points = 0;
   double seconds_front = 0, seconds_triangulate = 0, seconds_smooth = 0;
 };
@@ -124,12 +127,41 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
     smooth_options.size = &size;
     smooth_options.threads = job.stage_threads;
     smooth(working, smooth_options);
-    r.triangles = working.triangles();
-    points = working.points();
+    HalfEdgeMesh::Parts smoothed = working.take();
+    r.triangles = std::move(smoothed.triangles);
+    r.neighbours = std::move(smoothed.neighbours);
+    points = std::move(smoothed.points);
   }
   r.seconds_smooth = seconds_since(stage);
   r.points = std::move(points);
   return r;
+}
+
+// Completes neighbours filled surface by surface: the edges without a neighbour are grouped by
+// their two nodes, and the edges of a group are paired two by two in edge order (edge 3 t + k is
+// opposite to corner k of triangle t), as Mesh::compute_neighbours pairs them. Surfaces do not
+// overlap (validate), so an edge inside a surface is in no other triangle, and the result is
+// compute_neighbours' (tested).
+void pair_open_edges(Mesh& mesh) {
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> open;  // (edge key, edge id)
+  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      if (mesh.neighbours[t][k] != kNone) continue;
+      const std::uint64_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
+      open.emplace_back(std::min(a, b) << 32 | std::max(a, b), 3 * t + k);
+    }
+  }
+  std::sort(open.begin(), open.end());
+  for (std::size_t i = 0; i < open.size();) {
+    std::size_t j = i;
+    while (j < open.size() && open[j].first == open[i].first) ++j;
+    for (; j - i >= 2; i += 2) {
+      const std::uint32_t e = open[i].second, f = open[i + 1].second;
+      mesh.neighbours[e / 3][e % 3] = f / 3;
+      mesh.neighbours[f / 3][f % 3] = e / 3;
+    }
+    i = j;
+  }
 }
 
 // Bytes the process may still use: MemAvailable from /proc/meminfo, lowered to the cgroup's
@@ -255,6 +287,11 @@ MeshResult mesh(const Model& model, const Options& options) {
   });
   std::size_t interior_nodes = 0;
   for (const SurfaceResult& part : parts) interior_nodes += part.points.size() - part.boundary_count;
+  // The neighbours within each surface come from its half-edges when every surface has them;
+  // only the edges the surfaces share are then paired here.
+  const bool neighbours_from_parts = std::all_of(parts.begin(), parts.end(), [](const SurfaceResult& part) {
+    return part.neighbours.size() == part.triangles.size();
+  });
   out.points.reserve(out.points.size() + interior_nodes);
   out.node_entity.reserve(out.node_entity.size() + interior_nodes);
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
@@ -268,12 +305,24 @@ MeshResult mesh(const Model& model, const Options& options) {
     std::vector<Vec2>().swap(part.points);  // each part is released once merged: a lower peak
     // Smoothing may not move boundary nodes, so the shared nodes agree between surfaces.
     for (Triangle& t : part.triangles) t = {global[t[0]], global[t[1]], global[t[2]]};
+    const std::uint32_t base = static_cast<std::uint32_t>(out.triangles.size());
     if (out.triangles.empty()) {
       out.triangles = std::move(part.triangles);
     } else {
       out.triangles.insert(out.triangles.end(), part.triangles.begin(), part.triangles.end());
     }
     std::vector<Triangle>().swap(part.triangles);
+    if (neighbours_from_parts) {
+      for (Triangle& n : part.neighbours) {
+        for (std::uint32_t& t : n) t = t == kNone ? kNone : t + base;
+      }
+      if (out.neighbours.empty()) {
+        out.neighbours = std::move(part.neighbours);
+      } else {
+        out.neighbours.insert(out.neighbours.end(), part.neighbours.begin(), part.neighbours.end());
+      }
+    }
+    std::vector<Triangle>().swap(part.neighbours);
     std::vector<std::uint32_t>().swap(global);
     out.triangle_surface.resize(out.triangles.size(), surfaces[i].id);
     result.stats.seconds_front += part.seconds_front;
@@ -281,7 +330,11 @@ MeshResult mesh(const Model& model, const Options& options) {
     result.stats.seconds_smooth += part.seconds_smooth;
     result.stats.interior_points += part.interior_points;
   }
-  out.compute_neighbours();
+  if (neighbours_from_parts) {
+    pair_open_edges(out);
+  } else {
+    out.compute_neighbours();
+  }
   result.size = std::move(size);
   result.stats.seconds_total = seconds_since(start);
   return result;

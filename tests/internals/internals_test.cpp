@@ -270,6 +270,27 @@ TEST(HalfEdgeMesh, DelaunayScanGivesTheSameMeshOnThreads) {
   }
 }
 
+// take() moves out the points, the triangles and their neighbours read off the twins: those of
+// Mesh::compute_neighbours on the same triangles, after flips too; the mesh is left empty.
+TEST(HalfEdgeMesh, TakeGivesTheTrianglesAndTheirNeighbours) {
+  HalfEdgeMesh mesh = jittered_grid(40, 0.3);
+  EXPECT_GT(mesh.make_delaunay(), 0u);
+  const std::vector<Vec2> points = mesh.points();
+  const std::vector<std::array<std::uint32_t, 3>> triangles = mesh.triangles();
+  HalfEdgeMesh::Parts parts = mesh.take();
+  EXPECT_EQ(parts.points, points);
+  EXPECT_EQ(parts.triangles, triangles);
+  Mesh reference;
+  reference.triangles = triangles;
+  reference.compute_neighbours();
+  EXPECT_EQ(parts.neighbours, reference.neighbours);
+  std::size_t open = 0;
+  for (const auto& n : parts.neighbours) open += static_cast<std::size_t>(std::count(n.begin(), n.end(), kNone));
+  EXPECT_EQ(open, 4u * 39u);  // the grid's boundary edges
+  EXPECT_EQ(mesh.triangle_count(), 0u);
+  EXPECT_EQ(mesh.vertex_count(), 0u);
+}
+
 // Smoothing moves blocks of vertices that share no edge at once: the same mesh on any number of
 // threads. 25,600 vertices make seven blocks.
 TEST(Smooth, SameMeshWhateverTheThreadCount) {

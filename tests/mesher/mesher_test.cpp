@@ -134,8 +134,7 @@ Plane Surface(1) = {1, 2, 3};
   expect_delaunay_before_smoothing(model);
 }
 
-TEST(Mesher, TwoSurfacesShareACurveConformingly) {
-  Model model = model_of(R"(
+const char* kTwoSurfaces = R"(
 Point(1) = {0, 0, 0, 0.1}; Point(2) = {1, 0, 0, 0.1}; Point(3) = {1, 1, 0, 0.1}; Point(4) = {0, 1, 0, 0.1};
 Point(5) = {2, 0, 0, 0.2}; Point(6) = {2, 1, 0, 0.2};
 Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
@@ -144,7 +143,10 @@ Curve Loop(1) = {1, 2, 3, 4}; Curve Loop(2) = {5, 6, 7, -2};
 Plane Surface(1) = {1}; Plane Surface(2) = {2};
 Physical Surface("left", 1) = {1};
 Physical Surface("right", 2) = {2};
-)");
+)";
+
+TEST(Mesher, TwoSurfacesShareACurveConformingly) {
+  Model model = model_of(kTwoSurfaces);
   MeshResult r = mesh(model);
   EXPECT_EQ(check_mesh(r.mesh, model), "");
   // The shared curve 2 is discretized once: both surfaces use the same nodes on it, so every
@@ -212,6 +214,39 @@ TEST(Mesher, BoundaryOnlyStopsAfterStageOne) {
   MeshResult r = mesh(model, options);
   EXPECT_TRUE(r.mesh.triangles.empty());
   EXPECT_EQ(r.mesh.edges.size(), r.mesh.points.size());  // closed loops: as many segments as nodes
+}
+
+// The mesher reads each surface's neighbours off its half-edges and pairs only the edges the
+// surfaces share: the same neighbours as Mesh::compute_neighbours on the triangles, with and
+// without smoothing (without, there are no half-edges and compute_neighbours runs).
+TEST(Mesher, NeighboursAreThoseOfTheTriangles) {
+  const std::vector<Model> models = {model_of(kTwoSurfaces),
+                                     read_geo_file(testing::source_path("examples/three_surfaces.geo")).model,
+                                     read_geo_file(testing::shared_case("naca0012_f5.geo")).model};
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    for (int sweeps : {-1, 0}) {
+      Options options;
+      options.smooth = sweeps;
+      MeshResult r = mesh(models[m], options);
+      Mesh recomputed = r.mesh;
+      recomputed.neighbours.clear();
+      recomputed.compute_neighbours();
+      ASSERT_EQ(r.mesh.neighbours.size(), r.mesh.triangles.size());
+      EXPECT_EQ(r.mesh.neighbours, recomputed.neighbours) << "model " << m << ", smooth " << sweeps;
+      // Across a shared curve the neighbour is in the other surface.
+      std::size_t across = 0;
+      for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t) {
+        for (std::uint32_t n : r.mesh.neighbours[t]) {
+          if (n != kNone && r.mesh.triangle_surface[n] != r.mesh.triangle_surface[t]) ++across;
+        }
+      }
+      if (m < 2) {
+        EXPECT_GT(across, 0u) << "model " << m;
+      } else {
+        EXPECT_EQ(across, 0u);
+      }
+    }
+  }
 }
 
 }  // namespace
