@@ -8,6 +8,7 @@
 #include "core/parallel.h"
 #include "frontmesh/predicates.h"
 #include "mesh/edge_order.h"
+#include "predicates/batch.h"
 
 namespace frontmesh {
 
@@ -144,11 +145,42 @@ std::size_t HalfEdgeMesh::make_delaunay(int threads) {
   constexpr std::size_t kChunk = std::size_t{1} << 16;
   const std::size_t chunks = detail::chunk_count(origin_.size(), kChunk);
   std::vector<std::vector<std::uint32_t>> failing(chunks);
+  // The tests of a chunk go in blocks to detail::incircle_signs (the signs of in_circle, as
+  // locally_delaunay asks them), and the failing edges are kept in edge order.
   detail::for_chunks(chunks, detail::worker_count(threads, chunks), [&](std::size_t c, std::size_t) {
+    constexpr std::size_t kBlock = 256;
+    alignas(16) double coordinates[8][kBlock];
+    std::uint32_t edges[kBlock];
+    Sign signs[kBlock];
+    std::size_t m = 0;
+    auto test_block = [&] {
+      detail::incircle_signs({coordinates[0], coordinates[1], coordinates[2], coordinates[3], coordinates[4],
+                              coordinates[5], coordinates[6], coordinates[7]},
+                             m, signs);
+      for (std::size_t i = 0; i < m; ++i) {
+        if (signs[i] == Sign::positive) failing[c].push_back(edges[i]);
+      }
+      m = 0;
+    };
     std::uint32_t last = static_cast<std::uint32_t>(std::min(origin_.size(), (c + 1) * kChunk));
     for (std::uint32_t e = static_cast<std::uint32_t>(c * kChunk); e < last; ++e) {
-      if (twin_[e] != kNone && e < twin_[e] && !locally_delaunay(e)) failing[c].push_back(e);
+      const std::uint32_t f = twin_[e];
+      if (f == kNone || f < e) continue;
+      // As locally_delaunay(e): d, opposite to e's edge in f's triangle, against the circle of e's.
+      const Vec2 a = points_[origin_[e]], b = points_[origin_[next(e)]], p = points_[origin_[prev(e)]];
+      const Vec2 d = points_[origin_[prev(f)]];
+      coordinates[0][m] = a.x;
+      coordinates[1][m] = a.y;
+      coordinates[2][m] = b.x;
+      coordinates[3][m] = b.y;
+      coordinates[4][m] = p.x;
+      coordinates[5][m] = p.y;
+      coordinates[6][m] = d.x;
+      coordinates[7][m] = d.y;
+      edges[m] = e;
+      if (++m == kBlock) test_block();
     }
+    test_block();
   });
   std::vector<std::uint32_t> stack;
   for (const std::vector<std::uint32_t>& f : failing) stack.insert(stack.end(), f.begin(), f.end());

@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "batch.h"
 #include "expansion.h"
 
 namespace frontmesh {
@@ -261,6 +262,57 @@ double incircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   count(&PredicateCounters::incircle_exact);
   return incircle_adaptive(a, b, c, d, permanent);
 }
+
+namespace detail {
+
+void incircle_signs(const InCircleColumns& in, std::size_t n, Sign* out) {
+  constexpr std::size_t kBlock = 256;
+  alignas(16) double det[kBlock], permanent[kBlock];
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t m = std::min(kBlock, n - first);
+    const double* __restrict ax = in.ax + first;
+    const double* __restrict ay = in.ay + first;
+    const double* __restrict bx = in.bx + first;
+    const double* __restrict by = in.by + first;
+    const double* __restrict cx = in.cx + first;
+    const double* __restrict cy = in.cy + first;
+    const double* __restrict dx = in.dx + first;
+    const double* __restrict dy = in.dy + first;
+    // Stage A of incircle(), written out the same way (independent from test to test, so packed).
+    for (std::size_t i = 0; i < m; ++i) {
+      const double adx = ax[i] - dx[i];
+      const double bdx = bx[i] - dx[i];
+      const double cdx = cx[i] - dx[i];
+      const double ady = ay[i] - dy[i];
+      const double bdy = by[i] - dy[i];
+      const double cdy = cy[i] - dy[i];
+      const double bdxcdy = bdx * cdy;
+      const double cdxbdy = cdx * bdy;
+      const double alift = adx * adx + ady * ady;
+      const double cdxady = cdx * ady;
+      const double adxcdy = adx * cdy;
+      const double blift = bdx * bdx + bdy * bdy;
+      const double adxbdy = adx * bdy;
+      const double bdxady = bdx * ady;
+      const double clift = cdx * cdx + cdy * cdy;
+      det[i] = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+      permanent[i] = (std::abs(bdxcdy) + std::abs(cdxbdy)) * alift + (std::abs(cdxady) + std::abs(adxcdy)) * blift +
+                     (std::abs(adxbdy) + std::abs(bdxady)) * clift;
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      if (decided(det[i], kInCircleBoundA * permanent[i] + kUnderflowGuard)) [[likely]] {
+        count(&PredicateCounters::incircle_fast);
+        out[first + i] = sign_of(det[i]);
+        continue;
+      }
+      count(&PredicateCounters::incircle_exact);
+      out[first + i] = sign_of(incircle_adaptive({ax[i], ay[i]}, {bx[i], by[i]}, {cx[i], cy[i]}, {dx[i], dy[i]},
+                                                 permanent[i]));
+    }
+  }
+}
+
+}  // namespace detail
 
 void enable_predicate_counters(bool on) {
   if (on == t_counters.enabled) return;

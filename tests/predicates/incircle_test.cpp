@@ -13,6 +13,7 @@
 
 #include "frontmesh/predicates.h"
 #include "oracle.h"
+#include "predicates/batch.h"
 
 namespace frontmesh {
 namespace {
@@ -266,6 +267,55 @@ TEST(InCircle, RangeLimits) {
   }
   EXPECT_EQ(check.disagreements(), 0) << check.report();
   EXPECT_GT(stages.now().incircle_exact, 1000u);
+}
+
+}  // namespace
+}  // namespace frontmesh
+
+namespace frontmesh {
+namespace {
+
+// detail::incircle_signs gives incircle()'s sign on every test, in blocks or not: a mix of random
+// quadruples, near-cocircular ones (ulp perturbations, which reach the exact stages) and exactly
+// cocircular grid squares, in runs longer than a block and in odd lengths.
+TEST(InCircleBatch, TheSignsOfIncircle) {
+  std::mt19937_64 rng(2026);
+  std::vector<Quadruple> tests;
+  for (int i = 0; i < 700; ++i) {
+    switch (i % 3) {
+      case 0:
+        tests.push_back({uniform_point(rng, -1, 1), uniform_point(rng, -1, 1), uniform_point(rng, -1, 1),
+                         uniform_point(rng, -1, 1)});
+        break;
+      case 1: tests.push_back(near_circle(rng, uniform_point(rng, -10, 10), uniform(rng, 0.1, 3), 4)); break;
+      default: {
+        const double x = uniform_int(rng, -50, 50), y = uniform_int(rng, -50, 50);
+        tests.push_back({{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}});
+      }
+    }
+  }
+  testing::StageCounts stages;
+  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{255}, std::size_t{256}, tests.size()}) {
+    std::vector<double> columns[8];
+    for (std::size_t i = 0; i < n; ++i) {
+      const Quadruple& q = tests[i];
+      const double values[8] = {q.a.x, q.a.y, q.b.x, q.b.y, q.c.x, q.c.y, q.d.x, q.d.y};
+      for (int k = 0; k < 8; ++k) columns[k].push_back(values[k]);
+    }
+    std::vector<Sign> signs(n, Sign::zero);
+    const std::uint64_t exact_before = stages.now().incircle_exact;
+    detail::incircle_signs({columns[0].data(), columns[1].data(), columns[2].data(), columns[3].data(),
+                            columns[4].data(), columns[5].data(), columns[6].data(), columns[7].data()},
+                           n, signs.data());
+    if (n == tests.size()) {
+      EXPECT_GT(stages.now().incircle_exact - exact_before, 100u);  // the exact stages were reached
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Quadruple& q = tests[i];
+      ASSERT_EQ(signs[i], in_circle(q.a, q.b, q.c, q.d)) << "test " << i << " of " << n;
+      ASSERT_EQ(signs[i], testing::exact_in_circle(q.a, q.b, q.c, q.d)) << "test " << i << " of " << n;
+    }
+  }
 }
 
 }  // namespace
