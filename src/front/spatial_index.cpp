@@ -9,8 +9,14 @@ namespace frontmesh {
 namespace {
 
 template <class V>
-void ensure(V& v, std::size_t id) {
-  if (id >= v.size()) v.resize(std::max<std::size_t>(id + 1, v.size() * 2), kNone);
+[[gnu::noinline]] void grow_to_hold(V& v, std::size_t id) {
+  v.resize(std::max<std::size_t>(id + 1, v.size() * 2), kNone);
+}
+
+// The test inline, the rare growth out of line.
+template <class V>
+inline void ensure(V& v, std::size_t id) {
+  if (id >= v.size()) [[unlikely]] grow_to_hold(v, id);
 }
 
 }  // namespace
