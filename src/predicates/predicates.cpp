@@ -230,13 +230,21 @@ double orient2d(Vec2 a, Vec2 b, Vec2 c) {
   return orient2d_adaptive(a, b, c, detsum);
 }
 
-double incircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double adx = a.x - d.x;
-  const double bdx = b.x - d.x;
-  const double cdx = c.x - d.x;
-  const double ady = a.y - d.y;
-  const double bdy = b.y - d.y;
-  const double cdy = c.y - d.y;
+namespace {
+
+// Stage A of incircle: the determinant in floating point and its permanent. (Inlined in
+// incircle and in the packed loop of detail::incircle_signs, so both compute the same values.)
+struct InCircleA {
+  double det, permanent;
+};
+[[gnu::always_inline]] inline InCircleA incircle_stage_a(double ax, double ay, double bx, double by, double cx,
+                                                         double cy, double dx, double dy) {
+  const double adx = ax - dx;
+  const double bdx = bx - dx;
+  const double cdx = cx - dx;
+  const double ady = ay - dy;
+  const double bdy = by - dy;
+  const double cdy = cy - dy;
 
   const double bdxcdy = bdx * cdy;
   const double cdxbdy = cdx * bdy;
@@ -250,11 +258,15 @@ double incircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double bdxady = bdx * ady;
   const double clift = cdx * cdx + cdy * cdy;
 
-  const double det =
-      alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-  const double permanent = (std::abs(bdxcdy) + std::abs(cdxbdy)) * alift +
-                           (std::abs(cdxady) + std::abs(adxcdy)) * blift +
-                           (std::abs(adxbdy) + std::abs(bdxady)) * clift;
+  return {alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady),
+          (std::abs(bdxcdy) + std::abs(cdxbdy)) * alift + (std::abs(cdxady) + std::abs(adxcdy)) * blift +
+              (std::abs(adxbdy) + std::abs(bdxady)) * clift};
+}
+
+}  // namespace
+
+double incircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const auto [det, permanent] = incircle_stage_a(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y);
   if (decided(det, kInCircleBoundA * permanent + kUnderflowGuard)) [[likely]] {
     count(&PredicateCounters::incircle_fast);
     return det;
@@ -278,26 +290,11 @@ void incircle_signs(const InCircleColumns& in, std::size_t n, Sign* out) {
     const double* __restrict cy = in.cy + first;
     const double* __restrict dx = in.dx + first;
     const double* __restrict dy = in.dy + first;
-    // Stage A of incircle(), written out the same way (independent from test to test, so packed).
+    // Stage A of incircle() (independent from test to test, so packed).
     for (std::size_t i = 0; i < m; ++i) {
-      const double adx = ax[i] - dx[i];
-      const double bdx = bx[i] - dx[i];
-      const double cdx = cx[i] - dx[i];
-      const double ady = ay[i] - dy[i];
-      const double bdy = by[i] - dy[i];
-      const double cdy = cy[i] - dy[i];
-      const double bdxcdy = bdx * cdy;
-      const double cdxbdy = cdx * bdy;
-      const double alift = adx * adx + ady * ady;
-      const double cdxady = cdx * ady;
-      const double adxcdy = adx * cdy;
-      const double blift = bdx * bdx + bdy * bdy;
-      const double adxbdy = adx * bdy;
-      const double bdxady = bdx * ady;
-      const double clift = cdx * cdx + cdy * cdy;
-      det[i] = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-      permanent[i] = (std::abs(bdxcdy) + std::abs(cdxbdy)) * alift + (std::abs(cdxady) + std::abs(adxcdy)) * blift +
-                     (std::abs(adxbdy) + std::abs(bdxady)) * clift;
+      const InCircleA stage = incircle_stage_a(ax[i], ay[i], bx[i], by[i], cx[i], cy[i], dx[i], dy[i]);
+      det[i] = stage.det;
+      permanent[i] = stage.permanent;
     }
     for (std::size_t i = 0; i < m; ++i) {
       if (decided(det[i], kInCircleBoundA * permanent[i] + kUnderflowGuard)) [[likely]] {

@@ -116,17 +116,25 @@ struct Star {
     return true;
   }
 
+  // Triangle i with the vertex at p: p - b, p - c, the doubled area cross(b - p, c - p) and the
+  // sum of the squared edge lengths.
+  struct Terms {
+    double pbx, pby, pcx, pcy, area2, squares;
+  };
+  [[gnu::always_inline]] Terms terms(int i, Vec2 p) const {
+    const double pbx = p.x - bx[i], pby = p.y - by[i], pcx = p.x - cx[i], pcy = p.y - cy[i];
+    return {pbx, pby, pcx, pcy, pbx * pcy - pby * pcx, (pbx * pbx + pby * pby) + rim2[i] + (pcx * pcx + pcy * pcy)};
+  }
+
   // The worst alpha of the star with the vertex at p, or -1 if a triangle would not be
   // counter-clockwise.
   double worst(Vec2 p) const {
     alignas(16) double a2[kCapacity], sq[kCapacity], alpha[kCapacity];
     for (int i = 0; i < padded; ++i) {
-      const double pbx = p.x - bx[i], pby = p.y - by[i], pcx = p.x - cx[i], pcy = p.y - cy[i];
-      const double area2 = pbx * pcy - pby * pcx;  // = cross(b - p, c - p)
-      const double squares = (pbx * pbx + pby * pby) + rim2[i] + (pcx * pcx + pcy * pcy);
-      a2[i] = area2;
-      sq[i] = squares;
-      alpha[i] = kAlphaNorm * area2 / squares;
+      const Terms t = terms(i, p);
+      a2[i] = t.area2;
+      sq[i] = t.squares;
+      alpha[i] = kAlphaNorm * t.area2 / t.squares;
     }
     if (!all_ccw(p, a2, sq)) return -1.0;
     double w = INFINITY;
@@ -139,16 +147,14 @@ struct Star {
   bool measure(Vec2 p, double& mean, double& worst_alpha, Vec2& gradient) const {
     alignas(16) double a2[kCapacity], sq[kCapacity], alpha[kCapacity], gx[kCapacity], gy[kCapacity];
     for (int i = 0; i < padded; ++i) {
-      const double pbx = p.x - bx[i], pby = p.y - by[i], pcx = p.x - cx[i], pcy = p.y - cy[i];
-      const double area2 = pbx * pcy - pby * pcx;  // = cross(b - p, c - p)
-      const double squares = (pbx * pbx + pby * pby) + rim2[i] + (pcx * pcx + pcy * pcy);
-      a2[i] = area2;
-      sq[i] = squares;
-      alpha[i] = kAlphaNorm * area2 / squares;
+      const Terms t = terms(i, p);
+      a2[i] = t.area2;
+      sq[i] = t.squares;
+      alpha[i] = kAlphaNorm * t.area2 / t.squares;
       // d(a2)/dp = (b.y - c.y, c.x - b.x); d(sq)/dp = 2 (p - b) + 2 (p - c)
-      const double scale = kAlphaNorm / (squares * squares);
-      gx[i] = scale * (squares * rim_y[i] - (2.0 * area2) * (pbx + pcx));
-      gy[i] = scale * (squares * -rim_x[i] - (2.0 * area2) * (pby + pcy));
+      const double scale = kAlphaNorm / (t.squares * t.squares);
+      gx[i] = scale * (t.squares * rim_y[i] - (2.0 * t.area2) * (t.pbx + t.pcx));
+      gy[i] = scale * (t.squares * -rim_x[i] - (2.0 * t.area2) * (t.pby + t.pcy));
     }
     if (!all_ccw(p, a2, sq)) return false;
     double sum = 0.0, w = INFINITY;
