@@ -167,14 +167,14 @@ std::size_t HalfEdgeMesh::make_delaunay(int threads) {
       const std::uint32_t f = twin_[e];
       if (f == kNone || f < e) continue;
       // As locally_delaunay(e): d, opposite to e's edge in f's triangle, against the circle of e's.
-      const Vec2 a = points_[origin_[e]], b = points_[origin_[next(e)]], p = points_[origin_[prev(e)]];
+      const Vec2 a = points_[origin_[e]], b = points_[origin_[next(e)]], apex = points_[origin_[prev(e)]];
       const Vec2 d = points_[origin_[prev(f)]];
       coordinates[0][m] = a.x;
       coordinates[1][m] = a.y;
       coordinates[2][m] = b.x;
       coordinates[3][m] = b.y;
-      coordinates[4][m] = p.x;
-      coordinates[5][m] = p.y;
+      coordinates[4][m] = apex.x;
+      coordinates[5][m] = apex.y;
       coordinates[6][m] = d.x;
       coordinates[7][m] = d.y;
       edges[m] = e;
