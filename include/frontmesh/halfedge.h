@@ -30,8 +30,10 @@ class HalfEdgeMesh {
  public:
   HalfEdgeMesh() = default;
   // Builds the twins from counter-clockwise triangles (an edge in more than two triangles, or
-  // twice in the same direction, is an InternalError).
-  HalfEdgeMesh(std::vector<Vec2> points, const std::vector<std::array<std::uint32_t, 3>>& triangles);
+  // twice in the same direction, is an InternalError). The triangles are taken by value and freed
+  // once copied, before the twins are paired: a caller that moves them in does not hold them
+  // through the construction's peak.
+  HalfEdgeMesh(std::vector<Vec2> points, std::vector<std::array<std::uint32_t, 3>> triangles);
 
   static constexpr std::uint32_t next(std::uint32_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
   static constexpr std::uint32_t prev(std::uint32_t e) { return e % 3 == 0 ? e + 2 : e - 1; }

@@ -12,13 +12,14 @@
 
 namespace frontmesh {
 
-HalfEdgeMesh::HalfEdgeMesh(std::vector<Vec2> points, const std::vector<std::array<std::uint32_t, 3>>& triangles)
+HalfEdgeMesh::HalfEdgeMesh(std::vector<Vec2> points, std::vector<std::array<std::uint32_t, 3>> triangles)
     : points_(std::move(points)) {
   origin_.resize(triangles.size() * 3);
-  twin_.assign(triangles.size() * 3, kNone);
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     for (int k = 0; k < 3; ++k) origin_[3 * t + k] = triangles[t][k];
   }
+  std::vector<std::array<std::uint32_t, 3>>().swap(triangles);
+  twin_.assign(origin_.size(), kNone);
   // Pair half-edges: grouped by their undirected key, twins are one group.
   auto ends = [this](std::size_t e) {
     return std::pair<std::uint32_t, std::uint32_t>{origin_[e], origin_[next(static_cast<std::uint32_t>(e))]};

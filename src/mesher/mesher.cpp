@@ -119,8 +119,8 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
   stage = std::chrono::steady_clock::now();
   if (job.sweeps > 0) {
     // The points and triangles live in the half-edge copy while it is smoothed (a lower peak).
-    HalfEdgeMesh working(std::move(points), r.triangles);
-    std::vector<Triangle>().swap(r.triangles);
+    HalfEdgeMesh working(std::move(points), std::move(r.triangles));
+    r.triangles = {};
     SmoothOptions smooth_options;
     smooth_options.sweeps = job.sweeps;
     smooth_options.monitor = &monitor;
