@@ -10,6 +10,9 @@
 #include <tuple>
 
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -117,6 +120,9 @@ int run(const CommandLine& cli) {
   // The quality is measured once, for the report and the summary.
   std::optional<frontmesh::QualitySummary> quality;
   if (!cli.report.empty() || (!cli.quiet && !cli.options.boundary_only)) {
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
     quality = frontmesh::measure_quality(result.mesh, &result.size, cli.options.threads);
   }
   if (!cli.report.empty()) {
