@@ -121,6 +121,9 @@ int run(const CommandLine& cli) {
   std::optional<frontmesh::QualitySummary> quality;
   if (!cli.report.empty() || (!cli.quiet && !cli.options.boundary_only)) {
 #if defined(__GLIBC__)
+    // The meshing and the writing freed most of what they held, but glibc keeps freed heap (its
+    // mmap threshold grows with the large blocks freed) and the measure's arrays would not fit in
+    // its holes: given back first, the peak stays the meshing's (68.7 MB against 79.9 MB at 1e6).
     malloc_trim(0);
 #endif
     quality = frontmesh::measure_quality(result.mesh, &result.size, cli.options.threads);
