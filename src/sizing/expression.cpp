@@ -30,10 +30,16 @@ inline double sqrt_pow(double a) { return a == -INFINITY ? INFINITY : std::sqrt(
 // pow(a, 2) bit for bit, mostly without calling pow. p = a*a is the double nearest a^2; Dekker's
 // exact product gives its error e (a^2 = p + e exactly, no fused multiply-add: the library is
 // built with -ffp-contract=off). The only other double pow could return is p's neighbour on e's
-// side, at (gap - |e|) from a^2; glibc's pow (since 2.28, Arm's optimized routines) states its
-// worst-case error as 0.54 ulp, so while |e| stays below 0.45 of the gap that neighbour is out of
-// reach and pow(a, 2) is p (about one value in ten falls back to pow). Near a tie, and for
-// magnitudes where the split could overflow or the error underflow, pow itself decides.
+// side, at (gap - |e|) from a^2. glibc's pow (since 2.28, Arm's optimized routines) states its
+// worst-case error as 0.54 ulp, made of exp's 0.509 ulp (0.511 without FMA) and log's relative
+// error 1.3 * 2^-68 (1.5 * 2^-68) times |y log x| 2^53, which it bounds by 1024 ln 2. Here y = 2,
+// and for 2^-16 <= |a| <= 2^16, |2 ln a| <= 32 ln 2, so that second part is below 0.001 ulp and
+// the error below 0.512 ulp: while |e| stays below 0.48 of the gap the neighbour is out of reach
+// and pow(a, 2) is p (elsewhere 0.45, from the 0.54 bound). About one value in twenty falls back
+// to pow. (Checked on 50 million values of that range: pow(a, 2) != a*a on 42,806 of them, all
+// with |e| at 0.4916 of the gap or more; tests/expression checks SquarePow against the libm at
+// hand, in the window between 0.45 and 0.48 too.) Near a tie, and for magnitudes where the split
+// could overflow or the error underflow, pow itself decides.
 // The library's pow(a, 2): g++ rewrites a literal std::pow(a, 2.0) as a*a, even without
 // -ffast-math, so the exponent is read from a volatile.
 double pow_of_two_exponent(double a) {
@@ -57,7 +63,8 @@ inline double square_pow(double a) {
   std::memcpy(&binade, &binade_bits, sizeof binade);
   // The gap to the neighbour on e's side: half as wide below a power of two.
   const double gap = (p == binade && e < 0.0 ? 0x1p-53 : 0x1p-52) * binade;
-  if (std::fabs(e) < 0.45 * gap) return p;
+  const double limit = m >= 0x1p-16 && m <= 0x1p+16 ? 0.48 : 0.45;
+  if (std::fabs(e) < limit * gap) return p;
   return pow_of_two_exponent(a);
 }
 

@@ -57,9 +57,10 @@ struct ExpressionOptions {
   // How a^n with a literal exponent n is computed. In every mode a^0 = 1 and a^1 = a (exact for
   // every a, NaN included). Exact and Muparser compute a^2 by SquarePow (Muparser: when the base
   // is not a plain variable; Fast multiplies out instead): a*a
-  // when Dekker's exact product shows a*a is farther than 0.05 ulp from a rounding tie, so that
-  // glibc's pow (worst-case error 0.54 ulp, as its source states) must round to it too; std::pow
-  // otherwise. It gives std::pow's values bit for bit at a fraction of the cost (checked by
+  // when Dekker's exact product shows a*a is farther than 0.05 ulp from a rounding tie (0.02 ulp
+  // for 2^-16 <= |a| <= 2^16), so that glibc's pow (worst-case error 0.54 ulp as its source
+  // states, below 0.512 ulp in that range by the same source's terms) must round to it too;
+  // std::pow otherwise. It gives std::pow's values bit for bit at a fraction of the cost (checked by
   // tests/expression against the libm at hand).
   enum class Powers : std::uint8_t {
     // std::pow's values everywhere (SquarePow for a^2): muparser with its optimizer off, bit for bit.
