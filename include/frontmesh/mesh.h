@@ -64,6 +64,10 @@ struct Mesh {
   std::size_t triangle_count() const { return triangles.size(); }
   // Fills `neighbours` from `triangles` (edges shared by exactly two triangles).
   void compute_neighbours();
+  // Pairs only the edges without a neighbour yet (kNone in `neighbours`, which has one entry per
+  // triangle): for a table filled part by part, such as each surface's from its half-edges, the
+  // edges the parts share. On a table of kNone only, it is compute_neighbours.
+  void complete_neighbours();
 };
 
 }  // namespace frontmesh

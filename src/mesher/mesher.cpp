@@ -137,31 +137,16 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
   return r;
 }
 
-// Completes neighbours filled surface by surface: the edges without a neighbour are grouped by
-// their two nodes, and the edges of a group are paired two by two in edge order (edge 3 t + k is
-// opposite to corner k of triangle t), as Mesh::compute_neighbours pairs them. Surfaces do not
-// overlap (validate), so an edge inside a surface is in no other triangle, and the result is
-// compute_neighbours' (tested).
-void pair_open_edges(Mesh& mesh) {
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> open;  // (edge key, edge id)
-  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-    for (std::uint32_t k = 0; k < 3; ++k) {
-      if (mesh.neighbours[t][k] != kNone) continue;
-      const std::uint64_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
-      open.emplace_back(std::min(a, b) << 32 | std::max(a, b), 3 * t + k);
-    }
+// Appends part to out (moved when out is empty) and releases part: each part is freed once
+// merged, for a lower peak.
+template <class T>
+void append_released(std::vector<T>& out, std::vector<T>& part) {
+  if (out.empty()) {
+    out = std::move(part);
+  } else {
+    out.insert(out.end(), part.begin(), part.end());
   }
-  std::sort(open.begin(), open.end());
-  for (std::size_t i = 0; i < open.size();) {
-    std::size_t j = i;
-    while (j < open.size() && open[j].first == open[i].first) ++j;
-    for (; j - i >= 2; i += 2) {
-      const std::uint32_t e = open[i].second, f = open[i + 1].second;
-      mesh.neighbours[e / 3][e % 3] = f / 3;
-      mesh.neighbours[f / 3][f % 3] = e / 3;
-    }
-    i = j;
-  }
+  std::vector<T>().swap(part);
 }
 
 // Bytes the process may still use: MemAvailable from /proc/meminfo, lowered to the cgroup's
@@ -306,23 +291,15 @@ MeshResult mesh(const Model& model, const Options& options) {
     // Smoothing may not move boundary nodes, so the shared nodes agree between surfaces.
     for (Triangle& t : part.triangles) t = {global[t[0]], global[t[1]], global[t[2]]};
     const std::uint32_t base = static_cast<std::uint32_t>(out.triangles.size());
-    if (out.triangles.empty()) {
-      out.triangles = std::move(part.triangles);
-    } else {
-      out.triangles.insert(out.triangles.end(), part.triangles.begin(), part.triangles.end());
-    }
-    std::vector<Triangle>().swap(part.triangles);
+    append_released(out.triangles, part.triangles);
     if (neighbours_from_parts) {
       for (Triangle& n : part.neighbours) {
         for (std::uint32_t& t : n) t = t == kNone ? kNone : t + base;
       }
-      if (out.neighbours.empty()) {
-        out.neighbours = std::move(part.neighbours);
-      } else {
-        out.neighbours.insert(out.neighbours.end(), part.neighbours.begin(), part.neighbours.end());
-      }
+      append_released(out.neighbours, part.neighbours);
+    } else {
+      std::vector<Triangle>().swap(part.neighbours);
     }
-    std::vector<Triangle>().swap(part.neighbours);
     std::vector<std::uint32_t>().swap(global);
     out.triangle_surface.resize(out.triangles.size(), surfaces[i].id);
     result.stats.seconds_front += part.seconds_front;
@@ -330,8 +307,10 @@ MeshResult mesh(const Model& model, const Options& options) {
     result.stats.seconds_smooth += part.seconds_smooth;
     result.stats.interior_points += part.interior_points;
   }
+  // Surfaces do not overlap (validate), so an edge inside a surface is in no other triangle: the
+  // open edges are the only ones left to pair, and the table is compute_neighbours' (tested).
   if (neighbours_from_parts) {
-    pair_open_edges(out);
+    out.complete_neighbours();
   } else {
     out.compute_neighbours();
   }

@@ -291,6 +291,34 @@ TEST(HalfEdgeMesh, TakeGivesTheTrianglesAndTheirNeighbours) {
   EXPECT_EQ(mesh.vertex_count(), 0u);
 }
 
+// complete_neighbours pairs the edges left open and keeps the rest: after every pair across
+// the grid's middle column is opened, it gives compute_neighbours' table again; on a table of
+// kNone only it is compute_neighbours.
+TEST(Mesh, CompleteNeighboursPairsTheOpenEdges) {
+  Mesh mesh;
+  mesh.triangles = jittered_grid(30, 0.3).triangles();
+  mesh.compute_neighbours();
+  const auto reference = mesh.neighbours;
+  std::size_t opened = 0;
+  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (std::uint32_t& n : mesh.neighbours[t]) {
+      if (n != kNone && (t / 2) % 29 < 15 && (n / 2) % 29 >= 15) {  // t left of the middle, n right
+        for (std::uint32_t& back : mesh.neighbours[n]) {
+          if (back == t) back = kNone;
+        }
+        n = kNone;
+        ++opened;
+      }
+    }
+  }
+  EXPECT_GT(opened, 20u);
+  mesh.complete_neighbours();
+  EXPECT_EQ(mesh.neighbours, reference);
+  mesh.neighbours.assign(mesh.triangles.size(), {kNone, kNone, kNone});
+  mesh.complete_neighbours();
+  EXPECT_EQ(mesh.neighbours, reference);
+}
+
 // Smoothing moves blocks of vertices that share no edge at once: the same mesh on any number of
 // threads. 25,600 vertices make seven blocks.
 TEST(Smooth, SameMeshWhateverTheThreadCount) {
