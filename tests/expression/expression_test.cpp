@@ -437,15 +437,16 @@ TEST(Expression, SquarePowIsPowBitForBit) {
 }
 
 // SquarePow trusts a*a up to 0.48 of the gap from a tie for 2^-16 <= |a| <= 2^16 (0.45 outside):
-// values whose exact square lies between 0.45 and 0.49 of the gap from p = a*a, found with
-// integer arithmetic (a = M 2^k, a^2 = M^2 2^2k exactly in 128 bits), must give pow's value.
+// values whose exact square lies between 0.45 of the gap from p = a*a and the tie, found with
+// integer arithmetic (a = M 2^k, a^2 = M^2 2^2k exactly in 128 bits), must give pow's value, also
+// where pow(a, 2) is not a*a (those must be met: a window trusted too far would miss them).
 TEST(Expression, SquarePowIsPowNearTies) {
   __extension__ typedef unsigned __int128 u128;  // g++ and clang; -Wpedantic needs the __extension__
   const CompiledExpression e = CompiledExpression::compile("x^2", kXyz, kExact);
   std::mt19937_64 random(2026);
   std::uniform_int_distribution<std::uint64_t> mantissa(std::uint64_t{1} << 52, (std::uint64_t{1} << 53) - 1);
   std::uniform_int_distribution<int> binade(-16, 15);
-  int in_window = 0, beyond = 0;
+  int in_window = 0, beyond = 0, misrounded_by_pow = 0;
   for (int i = 0; i < 2000000 && in_window < 20000; ++i) {
     const std::uint64_t m = mantissa(random);
     const double a = std::ldexp(static_cast<double>(m), binade(random) - 52);
@@ -458,13 +459,16 @@ TEST(Expression, SquarePowIsPowNearTies) {
     const u128 rest = square & (unit - 1);
     const double fraction = static_cast<double>(rest) / static_cast<double>(unit);  // in [0, 1)
     const double from_p = std::min(fraction, 1.0 - fraction);                      // |e| / gap
-    if (from_p < 0.45 || from_p >= 0.49) continue;
+    if (from_p < 0.45) continue;
     (from_p < 0.48 ? in_window : beyond) += 1;
     const double v[3] = {a, 0.0, 0.0};
-    ASSERT_TRUE(same(e.evaluate(v), runtime_pow(a, 2.0))) << "at " << fmt::format("{:a}", a);
+    const double want = runtime_pow(a, 2.0);
+    misrounded_by_pow += want != a * a;
+    ASSERT_TRUE(same(e.evaluate(v), want)) << "at " << fmt::format("{:a}", a);
   }
   EXPECT_GE(in_window, 20000);  // the window SquarePow now answers itself
   EXPECT_GT(beyond, 0);
+  EXPECT_GT(misrounded_by_pow, 0);
 }
 
 TEST(Expression, MuparserPowersMatchMuparsersOptimizer) {
