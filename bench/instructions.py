@@ -34,7 +34,9 @@ BASE_TRIANGLES = {"f5": 980.0, "f6": 1980.0}
 # Parts of the pipeline by the function names cachegrind reports (first match wins; the names
 # are those of the symbols, so inlined helpers count in the part that inlined them).
 PARTS = [
-    ("size evaluation", r"interpret|CompiledExpression|MathEvalField|SizeField|__ieee754_pow|square_pow"),
+    # "???" is code without a symbol: the expressions' machine code (src/sizing/expression_native.h).
+    ("size evaluation", r"interpret|CompiledExpression|MathEvalField|SizeField|__ieee754_pow|square_pow|helper_of|"
+                        r"NativeProgram|^\?\?\?$"),
     ("predicted count (its own code)", r"CountIntegral|triangle_count_integral|predicted_triangles"),
     ("exact predicates (all stages)", r"incircle|orient2d|segments_intersect"),
     ("smoothing (stage 4)", r"smooth|Passes|HalfEdgeMesh"),

@@ -47,6 +47,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -76,6 +77,10 @@ struct ExpressionOptions {
     Fast,
   };
   Powers powers = Powers::Fast;
+  // evaluate() runs machine code translated from the bytecode where the platform allows it
+  // (x86-64, System V; expression_native.h), with the interpreter's values; false: always the
+  // interpreter (the tests compare the two).
+  bool native = true;
 };
 
 namespace expression_detail {
@@ -87,6 +92,7 @@ struct Instruction {
   std::uint16_t b = 0;
   std::uint16_t c = 0;
 };
+class NativeProgram;
 }  // namespace expression_detail
 
 class CompiledExpression {
@@ -115,6 +121,8 @@ class CompiledExpression {
   // For tests and benchmarks: the per-point program's length and register count, and a listing.
   std::size_t instruction_count() const { return code_.size(); }
   std::size_t register_count() const { return register_count_; }
+  // True when evaluate() runs machine code (see ExpressionOptions::native).
+  bool is_native() const { return native_ != nullptr; }
   std::string disassemble() const;
 
  private:
@@ -129,6 +137,7 @@ class CompiledExpression {
   std::vector<std::uint16_t> variable_of_register_;
   std::vector<Instruction> code_;        // per point; `?:` may jump
   std::size_t register_count_ = 0;
+  std::shared_ptr<const expression_detail::NativeProgram> native_;  // code_ as machine code, or null
   std::vector<Instruction> block_code_;  // straight-line (selects only), for evaluate_many
   std::size_t block_register_count_ = 0;
   std::vector<double> block_constants_;  // each constant repeated kBlock times
