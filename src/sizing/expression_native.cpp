@@ -41,10 +41,10 @@ constexpr int kRdi = 7;   // first argument: the variables (read in the prologue
 constexpr int kRbx = 3;   // the frame (from the second argument; callee-saved)
 constexpr int kR15 = 15;  // the data: masks and constants (callee-saved)
 
-// SSE registers: xmm0-xmm3 scratch (xmm0-xmm2 also a call's operands), xmm4-xmm15 homes of the
+// SSE registers: xmm0-xmm4 scratch (xmm0-xmm2 also a call's operands), xmm5-xmm15 homes of the
 // most used variables and temporaries.
-constexpr int kFirstHome = 4;
-constexpr int kHomes = 12;
+constexpr int kFirstHome = 5;
+constexpr int kHomes = 11;
 
 // The data in front of the code: 16-byte masks for the packed logical operations, then the
 // constants.
@@ -52,7 +52,11 @@ constexpr std::int32_t kSignMask = 0;
 constexpr std::int32_t kAbsMask = 16;
 constexpr std::int32_t kOne = 32;
 constexpr std::int32_t kMinusOne = 48;
-constexpr std::int32_t kConstants = 64;
+constexpr std::int32_t kExponentMask = 64;
+// SquarePow's constants (expression_ops.h), 8 bytes each.
+constexpr std::int32_t kLowest = 80, kHighest = 88, kSplit = 96, kTwo = 104, kHalfGap = 112, kGap = 120,
+                       kTrustedLow = 128, kTrustedHigh = 136, kTrustedLimit = 144, kLimit = 152;
+constexpr std::int32_t kConstants = 160;
 
 // An operand: an SSE register, or 8 bytes at base + disp.
 struct Loc {
@@ -70,6 +74,7 @@ constexpr std::uint8_t kMovLoad = 0x10, kMovStore = 0x11, kMovapd = 0x28, kSqrt 
                        kDiv = 0x5E, kCmp = 0xC2, kUcomi = 0x2E;
 // cmpsd predicates.
 constexpr int kEq = 0, kLt = 1, kLe = 2, kNeq = 4;
+constexpr std::uint8_t kBelow = 0x82, kAboveOrEqual = 0x83, kNotEqual = 0x85, kAbove = 0x87, kParity = 0x8A;
 
 class Emitter {
  public:
@@ -132,6 +137,14 @@ class Emitter {
     u32(0);
     return bytes.size() - 4;
   }
+  // jcc rel32 (cc: 0x82 below, 0x83 above or equal, 0x85 not equal, 0x87 above, 0x8A parity).
+  std::size_t jump_if(std::uint8_t cc) {
+    byte(0x0F);
+    byte(cc);
+    u32(0);
+    return bytes.size() - 4;
+  }
+  void land(std::size_t at) { patch(at, bytes.size()); }  // a jump emitted before lands here
   void patch(std::size_t at, std::size_t target) {
     const std::int32_t rel = static_cast<std::int32_t>(static_cast<std::int64_t>(target) -
                                                        static_cast<std::int64_t>(at + 4));
@@ -219,6 +232,26 @@ std::vector<std::uint16_t> live_after(const Program& p) {
     }
   }
   return out_mask;
+}
+
+// A call of function(a[, b[, c]]), its value in x0. The homes read later (live) are kept in
+// their frame slots across it (every SSE register is the callee's to change).
+void emit_call(Emitter& e, const Program& p, const Instruction& in, std::uint16_t live, std::uintptr_t function,
+               int count) {
+  const std::uint16_t keep =
+      static_cast<std::uint16_t>(live & ~(p.home[in.dst] >= 0 ? (1u << p.home[in.dst]) : 0u));
+  std::vector<std::uint16_t> kept;
+  for (std::size_t r = p.constants; r < p.registers; ++r) {
+    if (p.home[r] >= 0 && (keep >> p.home[r]) & 1u) kept.push_back(static_cast<std::uint16_t>(r));
+  }
+  for (std::uint16_t r : kept) e.store(memory(kRbx, 8 * r), kFirstHome + p.home[r]);
+  e.load(0, p.loc(in.a));
+  if (count >= 2) e.load(1, p.loc(in.b));
+  if (count >= 3) e.load(2, p.loc(in.c));
+  e.byte(0x48), e.byte(0xB8);  // mov rax, imm64
+  e.u64(function);
+  e.byte(0xFF), e.byte(0xD0);  // call rax
+  for (std::uint16_t r : kept) e.load(kFirstHome + p.home[r], memory(kRbx, 8 * r));
 }
 
 void emit_epilogue(Emitter& e) {
@@ -360,26 +393,73 @@ Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_reg
         e.sse(k66, kAndNot, 0, memory(kR15, kMinusOne));
         e.sse(k66, kOr, 0, xmm(1));
         break;
-      default: {
-        // A call: the homes read later are kept in their frame slots across it (every SSE
-        // register is the callee's to change).
-        const std::uint16_t keep = static_cast<std::uint16_t>(
-            live[i] & ~(p.home[in.dst] >= 0 ? (1u << p.home[in.dst]) : 0u));
-        std::vector<std::uint16_t> kept;
-        for (std::size_t r = p.constants; r < p.registers; ++r) {
-          if (p.home[r] >= 0 && (keep >> p.home[r]) & 1u) kept.push_back(static_cast<std::uint16_t>(r));
-        }
-        for (std::uint16_t r : kept) e.store(memory(kRbx, 8 * r), kFirstHome + p.home[r]);
-        const int count = arity(op);
+      case Op::SquarePow: {
+        // square_pow's steps (expression_ops.h), with pow called where it calls pow.
         e.load(0, a);
-        if (count >= 2) e.load(1, b);
-        if (count >= 3) e.load(2, c);
-        e.byte(0x48), e.byte(0xB8);  // mov rax, imm64
-        e.u64(reinterpret_cast<std::uintptr_t>(helper_of(op)));
-        e.byte(0xFF), e.byte(0xD0);  // call rax
-        for (std::uint16_t r : kept) e.load(kFirstHome + p.home[r], memory(kRbx, 8 * r));
+        e.load(1, xmm(0));
+        e.sse(k66, kAnd, 1, memory(kR15, kAbsMask));  // m = |a|
+        e.sse(k66, kUcomi, 1, memory(kR15, kLowest));
+        const std::size_t small = e.jump_if(kBelow);  // also NaN
+        e.sse(k66, kUcomi, 1, memory(kR15, kHighest));
+        const std::size_t large = e.jump_if(kAbove);
+        e.load(2, memory(kR15, kSplit));
+        e.sse(kF2, kMul, 2, xmm(1));  // c = split * m
+        e.load(3, xmm(2));
+        e.sse(kF2, kSub, 3, xmm(1));  // c - m
+        e.sse(kF2, kSub, 2, xmm(3));  // high = c - (c - m)
+        e.load(3, xmm(1));
+        e.sse(kF2, kSub, 3, xmm(2));  // low = m - high
+        e.sse(kF2, kMul, 0, xmm(0));  // p = a * a
+        // x1 = limit (m is not needed after it).
+        e.sse(k66, kUcomi, 1, memory(kR15, kTrustedLow));
+        const std::size_t untrusted_low = e.jump_if(kBelow);
+        e.sse(k66, kUcomi, 1, memory(kR15, kTrustedHigh));
+        const std::size_t untrusted_high = e.jump_if(kAbove);
+        e.load(1, memory(kR15, kTrustedLimit));
+        const std::size_t limit_known = e.jump();
+        e.land(untrusted_low);
+        e.land(untrusted_high);
+        e.load(1, memory(kR15, kLimit));
+        e.land(limit_known);
+        // e = ((high * high - p) + 2 * high * low) + low * low
+        e.load(4, xmm(2));
+        e.sse(kF2, kMul, 4, xmm(2));
+        e.sse(kF2, kSub, 4, xmm(0));
+        e.sse(kF2, kMul, 2, memory(kR15, kTwo));
+        e.sse(kF2, kMul, 2, xmm(3));
+        e.sse(kF2, kAdd, 4, xmm(2));
+        e.sse(kF2, kMul, 3, xmm(3));
+        e.sse(kF2, kAdd, 4, xmm(3));
+        // gap = (p == binade && e < 0 ? 2^-53 : 2^-52) * binade
+        e.load(2, xmm(0));
+        e.sse(k66, kAnd, 2, memory(kR15, kExponentMask));  // binade
+        e.sse(k66, kUcomi, 0, xmm(2));
+        const std::size_t not_binade = e.jump_if(kNotEqual);
+        const std::size_t unordered = e.jump_if(kParity);
+        e.zero(3);
+        e.sse(k66, kUcomi, 4, xmm(3));
+        const std::size_t not_negative = e.jump_if(kAboveOrEqual);
+        e.load(3, memory(kR15, kHalfGap));
+        const std::size_t gap_known = e.jump();
+        e.land(not_binade);
+        e.land(unordered);
+        e.land(not_negative);
+        e.load(3, memory(kR15, kGap));
+        e.land(gap_known);
+        e.sse(kF2, kMul, 3, xmm(2));                  // gap
+        e.sse(kF2, kMul, 1, xmm(3));                  // limit * gap
+        e.sse(k66, kAnd, 4, memory(kR15, kAbsMask));  // |e|
+        e.sse(k66, kUcomi, 4, xmm(1));
+        const std::size_t done = e.jump_if(kBelow);   // p, in x0
+        e.land(small);
+        e.land(large);
+        emit_call(e, p, in, live[i], reinterpret_cast<std::uintptr_t>(&pow_of_two_exponent), 1);
+        e.land(done);
         break;
       }
+      default:
+        emit_call(e, p, in, live[i], reinterpret_cast<std::uintptr_t>(helper_of(op)), arity(op));
+        break;
     }
     e.store(p.loc(in.dst), 0);
   }
@@ -426,6 +506,19 @@ std::shared_ptr<const NativeProgram> NativeProgram::compile(const std::vector<In
   put(kAbsMask, 0x7FFFFFFFFFFFFFFFULL);
   put(kOne, one);
   put(kMinusOne, minus_one);
+  put(kExponentMask, SquarePowConstants::kExponentBits);
+  auto put_double = [&](std::int32_t at, double v) { std::memcpy(data.data() + at, &v, 8); };
+  using K = SquarePowConstants;
+  put_double(kLowest, K::kLowest);
+  put_double(kHighest, K::kHighest);
+  put_double(kSplit, K::kSplit);
+  put_double(kTwo, 2.0);
+  put_double(kHalfGap, K::kHalfGap);
+  put_double(kGap, K::kGap);
+  put_double(kTrustedLow, K::kTrustedLow);
+  put_double(kTrustedHigh, K::kTrustedHigh);
+  put_double(kTrustedLimit, K::kTrustedLimit);
+  put_double(kLimit, K::kLimit);
   if (!constants.empty()) std::memcpy(data.data() + kConstants, constants.data(), 8 * constants.size());
   const std::size_t code_at = (data.size() + 63) / 64 * 64;
   const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));

@@ -29,23 +29,37 @@ inline double sqrt_pow(double a) { return a == -INFINITY ? INFINITY : std::sqrt(
 // -ffast-math, so the exponent is read from a volatile.
 double pow_of_two_exponent(double a);
 
+// square_pow's constants, by name (the native code generator performs the same steps).
+struct SquarePowConstants {
+  static constexpr double kLowest = 0x1p-400;   // outside [kLowest, kHighest]: pow
+  static constexpr double kHighest = 0x1p+400;
+  static constexpr double kSplit = 134217729.0;  // 2^27 + 1
+  static constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ULL;
+  static constexpr double kHalfGap = 0x1p-53;
+  static constexpr double kGap = 0x1p-52;
+  static constexpr double kTrustedLow = 0x1p-16;  // where glibc's terms bound pow's error by 0.512 ulp
+  static constexpr double kTrustedHigh = 0x1p+16;
+  static constexpr double kTrustedLimit = 0.48;
+  static constexpr double kLimit = 0.45;
+};
+
 inline double square_pow(double a) {
+  using K = SquarePowConstants;
   const double p = a * a;
   const double m = std::fabs(a);
-  if (!(m >= 0x1p-400 && m <= 0x1p+400)) return pow_of_two_exponent(a);  // also 0, NaN, infinities
-  constexpr double kSplit = 134217729.0;  // 2^27 + 1
-  const double c = kSplit * m;
+  if (!(m >= K::kLowest && m <= K::kHighest)) return pow_of_two_exponent(a);  // also 0, NaN, infinities
+  const double c = K::kSplit * m;
   const double high = c - (c - m);
   const double low = m - high;
   const double e = ((high * high - p) + 2.0 * high * low) + low * low;
   std::uint64_t bits = 0;
   std::memcpy(&bits, &p, sizeof bits);
-  const std::uint64_t binade_bits = bits & 0x7ff0000000000000ULL;
+  const std::uint64_t binade_bits = bits & K::kExponentBits;
   double binade = 0.0;  // the power of two at or below p
   std::memcpy(&binade, &binade_bits, sizeof binade);
   // The gap to the neighbour on e's side: half as wide below a power of two.
-  const double gap = (p == binade && e < 0.0 ? 0x1p-53 : 0x1p-52) * binade;
-  const double limit = m >= 0x1p-16 && m <= 0x1p+16 ? 0.48 : 0.45;
+  const double gap = (p == binade && e < 0.0 ? K::kHalfGap : K::kGap) * binade;
+  const double limit = m >= K::kTrustedLow && m <= K::kTrustedHigh ? K::kTrustedLimit : K::kLimit;
   if (std::fabs(e) < limit * gap) return p;
   return pow_of_two_exponent(a);
 }
