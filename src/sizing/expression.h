@@ -3,7 +3,10 @@
 // The mesh size rho(x, y) is evaluated millions of times per mesh, so the expression is compiled
 // once into a compact register bytecode and then interpreted by a tight switch loop: no virtual
 // calls, no allocation and no mutable state per evaluation (the registers live on the caller's
-// stack), so one CompiledExpression may be evaluated from many threads at once.
+// stack), so one CompiledExpression may be evaluated from many threads at once. On x86-64 with
+// the System V calling convention, evaluate() runs the per-point bytecode translated once into
+// machine code instead (expression_native.h: the same operations, the same values, about 4 times
+// faster on the paper's size functions); evaluate_many keeps its block interpreter.
 //
 // Compilation: a recursive-descent parser builds a hash-consed expression DAG (identical
 // sub-expressions become one node, so `step(0.5-x)` written four times is computed once), folding

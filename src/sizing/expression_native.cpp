@@ -3,8 +3,9 @@
 #include "sizing/expression_native.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
-#include <numeric>
+#include <string_view>
 
 #include "sizing/expression_ops.h"
 
@@ -264,8 +265,9 @@ void emit_epilogue(Emitter& e) {
 // The machine code; data_address_at: where the data's address is to be written (8 bytes).
 Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_register, std::size_t& data_address_at) {
   Emitter e;
-  // Prologue: push rbx; push r15; sub rsp, 8 (the stack 16-byte aligned for calls);
-  // mov rbx, rsi; mov r15, imm64.
+  // Prologue: endbr64 (a no-op where indirect branch tracking is off); push rbx; push r15;
+  // sub rsp, 8 (the stack 16-byte aligned for calls); mov rbx, rsi; mov r15, imm64.
+  e.byte(0xF3), e.byte(0x0F), e.byte(0x1E), e.byte(0xFA);
   e.byte(0x53);
   e.byte(0x41), e.byte(0x57);
   e.byte(0x48), e.byte(0x83), e.byte(0xEC), e.byte(0x08);
@@ -480,13 +482,19 @@ bool translatable(const std::vector<Instruction>& code, std::size_t registers) {
 
 }  // namespace
 
-bool NativeProgram::supported() { return true; }
+bool NativeProgram::supported() {
+  static const bool switched_off = [] {
+    const char* value = std::getenv("FRONTMESH_NATIVE_EXPRESSIONS");
+    return value != nullptr && std::string_view(value) == "0";
+  }();
+  return !switched_off;
+}
 
 std::shared_ptr<const NativeProgram> NativeProgram::compile(const std::vector<Instruction>& code,
                                                             const std::vector<double>& constants,
                                                             const std::vector<std::uint16_t>& variable_of_register,
                                                             std::size_t register_count) {
-  if (!translatable(code, register_count)) return nullptr;
+  if (!supported() || !translatable(code, register_count)) return nullptr;
   Program p{code, constants.size(), variable_of_register.size(), register_count, {}};
   p.home = assign_homes(p);
   std::size_t data_address_at = 0;

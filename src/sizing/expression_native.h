@@ -14,8 +14,12 @@
 // result may differ.
 //
 // The code is written into an anonymous mapping that is then made read-and-execute (never
-// writable and executable at once). Where that is refused, or on other platforms, compile()
-// returns null and the interpreter runs.
+// writable and executable at once). Where that is refused, on other platforms, or with the
+// environment variable FRONTMESH_NATIVE_EXPRESSIONS=0 (a switch for diagnosis: the values and
+// the meshes are the same either way), compile() returns null and the interpreter runs. The
+// code is made of fixed instruction templates whose only variable parts are register numbers,
+// displacements and the addresses of the library's own functions: nothing of the expression's
+// text is ever executed (its constants sit in the data part of the mapping).
 #pragma once
 
 #include <cstddef>
@@ -39,7 +43,8 @@ class NativeProgram {
                                                       const std::vector<double>& constants,
                                                       const std::vector<std::uint16_t>& variable_of_register,
                                                       std::size_t register_count);
-  // True where compile() can give code (the platform; not whether the mapping will be allowed).
+  // True where compile() can give code: the platform, and FRONTMESH_NATIVE_EXPRESSIONS is not 0
+  // (not whether the system will allow the mapping).
   static bool supported();
 
   NativeProgram(const NativeProgram&) = delete;

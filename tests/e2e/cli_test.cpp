@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
 #include "support/paths.h"
@@ -210,6 +211,21 @@ TEST(Cli, ThreadsGiveTheSameBytes) {
               0);
   }
   EXPECT_EQ(read_text(dir + "/naca1.msh"), read_text(dir + "/naca3.msh"));
+}
+
+// The size expression as machine code (the default on x86-64) and interpreted
+// (FRONTMESH_NATIVE_EXPRESSIONS=0): the same bytes.
+TEST(Cli, NativeExpressionsGiveTheSameBytes) {
+  std::string dir = testing::temp_dir("cli-native");
+  for (const char* name : {"naca0012_f5.geo", "naca0012_f6.geo"}) {
+    const std::string input = testing::shared_case(name);
+    ASSERT_EQ(run_cli({input, "-q", "--binary", "-o", dir + "/native.msh"}).exit_code, 0);
+    ::setenv("FRONTMESH_NATIVE_EXPRESSIONS", "0", 1);
+    const auto interpreted = run_cli({input, "-q", "--binary", "-o", dir + "/interpreted.msh"});
+    ::unsetenv("FRONTMESH_NATIVE_EXPRESSIONS");
+    ASSERT_EQ(interpreted.exit_code, 0);
+    EXPECT_EQ(read_text(dir + "/native.msh"), read_text(dir + "/interpreted.msh")) << name;
+  }
 }
 
 }  // namespace
