@@ -1,0 +1,63 @@
+#!/usr/bin/python3
+"""Wall-clock time of two frontmesh binaries on the same NACA case, in alternating pairs.
+
+    bench/pairs.py OLD_FRONTMESH NEW_FRONTMESH [--size 1e6] [--pairs 8] [--func f5]
+
+On a shared machine one run scatters by 10-30 %, more than most single changes. Alternating the
+two binaries (OLD then NEW, then NEW then OLD, ...) exposes both to the same moments of the
+machine, and the fastest of each binary's runs is the figure least disturbed by it. For the size
+N the script makes the case of bench/compare.py (examples/make_naca0012.py --scale sqrt(980 / N)),
+runs `BINARY case.geo --threads 1 -q -o m.msh --binary --report r.json` 2 x pairs times, and prints
+each binary's fastest seconds per stage (from the report), the ratio OLD / NEW of each, and
+whether the two wrote the same mesh, byte for byte.
+"""
+import argparse
+import filecmp
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+BASE_TRIANGLES = {"f5": 980.0, "f6": 1980.0}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("old")
+    ap.add_argument("new")
+    ap.add_argument("--size", type=float, default=1e6)
+    ap.add_argument("--pairs", type=int, default=8)
+    ap.add_argument("--func", default="f5", choices=sorted(BASE_TRIANGLES))
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as workdir:
+        geo = os.path.join(workdir, "case.geo")
+        scale = math.sqrt(BASE_TRIANGLES[args.func] / args.size)
+        subprocess.run([sys.executable, os.path.join(ROOT, "examples/make_naca0012.py"), "--func", args.func,
+                        "--scale", repr(scale), "--out", geo], check=True, stdout=subprocess.DEVNULL)
+        runs = {"old": [], "new": []}
+        for i in range(args.pairs):
+            for tag in ("old", "new") if i % 2 == 0 else ("new", "old"):
+                report = os.path.join(workdir, "r.json")
+                subprocess.run([getattr(args, tag), geo, "--threads", "1", "-q", "-o",
+                                os.path.join(workdir, tag + ".msh"), "--binary", "--report", report], check=True)
+                with open(report) as f:
+                    runs[tag].append(json.load(f)["timings_seconds"])
+        same = filecmp.cmp(os.path.join(workdir, "old.msh"), os.path.join(workdir, "new.msh"), shallow=False)
+    stages = [k for k in runs["old"][0] if k != "validate"]
+    fastest = {tag: {k: min(r[k] for r in runs[tag]) for k in stages} for tag in runs}
+    print("N = %g (%s), fastest of %d runs each, seconds:\n" % (args.size, args.func, args.pairs))
+    print("| binary | " + " | ".join(stages) + " |")
+    print("|---|" + "---:|" * len(stages))
+    for tag in ("old", "new"):
+        print("| %s | " % tag + " | ".join("%.3f" % fastest[tag][k] for k in stages) + " |")
+    print("| old / new | " + " | ".join("%.3f" % (fastest["old"][k] / fastest["new"][k]) if fastest["new"][k] else "-"
+                                         for k in stages) + " |")
+    print("\nthe meshes are %s" % ("the same, byte for byte" if same else "DIFFERENT"))
+
+
+if __name__ == "__main__":
+    main()
