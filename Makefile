@@ -63,7 +63,7 @@ SOAK_COUNT ?= 200000
 SOAK_FIRST_SEED ?= 1000001
 FUZZ_SECONDS ?= 300
 FUZZ_SMOKE_SECONDS ?= 30
-FUZZ_TARGETS := geo_reader mesh_model
+FUZZ_TARGETS := geo_reader mesh_model expression
 FUZZ_FLAGS := -timeout=30 -rss_limit_mb=2560 -print_final_stats=1
 .PHONY: test-property soak fuzz-build fuzz fuzz-smoke
 

@@ -35,7 +35,7 @@ target_compile_definitions(frontmesh_fuzzlib PRIVATE FRONTMESH_VERSION="fuzz")
 target_link_libraries(frontmesh_fuzzlib PUBLIC muparser::muparser fmt::fmt nlohmann_json::nlohmann_json
                                                Threads::Threads)
 
-foreach(target geo_reader mesh_model)
+foreach(target geo_reader mesh_model expression)
   add_executable(fuzz_${target} ${target}_fuzzer.cpp)
   target_link_libraries(fuzz_${target} PRIVATE frontmesh_fuzzlib)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
