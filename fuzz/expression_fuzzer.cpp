@@ -54,11 +54,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const frontmesh::InvalidSizeField& e) {
     interpreted_error = e.what();
   }
-  if (native_error != interpreted_error) fail(text, "the two compilations disagree: '" + native_error + "' against '" + interpreted_error + "'");
+  if (native_error != interpreted_error)
+    fail(text, "the two compilations disagree: '" + native_error + "' against '" +
+                   interpreted_error + "'");
   if (!native_error.empty()) return 0;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-  const double values[] = {0.0, -0.0, 1.0, -1.0, 0.5, -2.75, 3.25, 1e-310, 1e300, -1e300, kInf, -kInf, kNan, 0.1, 7.0};
+  const double values[] = {0.0,   -0.0,   1.0,  -1.0,  0.5,  -2.75, 3.25, 1e-310,
+                           1e300, -1e300, kInf, -kInf, kNan, 0.1,   7.0};
   for (double x : values) {
     for (double y : {0.0, -0.0, 0.3, -1.5, kNan, kInf, 1e-8}) {
       for (double z : {0.0, 2.0, -0.5}) {
@@ -66,7 +69,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double got = a.evaluate(v), want = b.evaluate(v);
         if (!same(got, want)) {
           char buffer[160];
-          std::snprintf(buffer, sizeof buffer, "at (%a, %a, %a): native %a, interpreter %a", x, y, z, got, want);
+          std::snprintf(buffer, sizeof buffer, "at (%a, %a, %a): native %a, interpreter %a", x, y,
+                        z, got, want);
           fail(text, buffer);
         }
       }

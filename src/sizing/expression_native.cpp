@@ -27,9 +27,11 @@ using Helper = double (*)(double, double, double);
 
 Helper helper_of(Op op) {
   switch (op) {
-#define FRONTMESH_HELPER(name, count, value)                                                       \
-  case Op::name:                                                                                   \
-    return [](double a, [[maybe_unused]] double b, [[maybe_unused]] double c) -> double { return (value); };
+#define FRONTMESH_HELPER(name, count, value)                                              \
+  case Op::name:                                                                          \
+    return [](double a, [[maybe_unused]] double b, [[maybe_unused]] double c) -> double { \
+      return (value);                                                                     \
+    };
     FRONTMESH_EXPRESSION_OPS(FRONTMESH_HELPER)
 #undef FRONTMESH_HELPER
     default:
@@ -55,8 +57,9 @@ constexpr std::int32_t kOne = 32;
 constexpr std::int32_t kMinusOne = 48;
 constexpr std::int32_t kExponentMask = 64;
 // SquarePow's constants (expression_ops.h), 8 bytes each.
-constexpr std::int32_t kLowest = 80, kHighest = 88, kSplit = 96, kTwo = 104, kHalfGap = 112, kGap = 120,
-                       kTrustedLow = 128, kTrustedHigh = 136, kTrustedLimit = 144, kLimit = 152;
+constexpr std::int32_t kLowest = 80, kHighest = 88, kSplit = 96, kTwo = 104, kHalfGap = 112,
+                       kGap = 120, kTrustedLow = 128, kTrustedHigh = 136, kTrustedLimit = 144,
+                       kLimit = 152;
 constexpr std::int32_t kConstants = 160;
 
 // An operand: an SSE register, or 8 bytes at base + disp.
@@ -65,17 +68,22 @@ struct Loc {
   int reg = 0;  // the SSE register, or the base register
   std::int32_t disp = 0;
 };
-Loc xmm(int n) { return {true, n, 0}; }
-Loc memory(int base, std::int32_t disp) { return {false, base, disp}; }
+Loc xmm(int n) {
+  return {true, n, 0};
+}
+Loc memory(int base, std::int32_t disp) {
+  return {false, base, disp};
+}
 
 // SSE instruction prefixes and opcodes (after 0F).
 constexpr std::uint8_t kF2 = 0xF2, k66 = 0x66;
 constexpr std::uint8_t kMovLoad = 0x10, kMovStore = 0x11, kMovapd = 0x28, kSqrt = 0x51, kAnd = 0x54,
-                       kAndNot = 0x55, kOr = 0x56, kXor = 0x57, kAdd = 0x58, kMul = 0x59, kSub = 0x5C,
-                       kDiv = 0x5E, kCmp = 0xC2, kUcomi = 0x2E;
+                       kAndNot = 0x55, kOr = 0x56, kXor = 0x57, kAdd = 0x58, kMul = 0x59,
+                       kSub = 0x5C, kDiv = 0x5E, kCmp = 0xC2, kUcomi = 0x2E;
 // cmpsd predicates.
 constexpr int kEq = 0, kLt = 1, kLe = 2, kNeq = 4;
-constexpr std::uint8_t kBelow = 0x82, kAboveOrEqual = 0x83, kNotEqual = 0x85, kAbove = 0x87, kParity = 0x8A;
+constexpr std::uint8_t kBelow = 0x82, kAboveOrEqual = 0x83, kNotEqual = 0x85, kAbove = 0x87,
+                       kParity = 0x8A;
 
 class Emitter {
  public:
@@ -196,9 +204,11 @@ std::vector<int> assign_homes(const Program& p) {
   for (std::size_t k = p.constants; k < p.registers; ++k) {
     if (count[k] > 0) order.push_back(k);
   }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return count[x] > count[y]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return count[x] > count[y]; });
   std::vector<int> home(p.registers, -1);
-  for (std::size_t i = 0; i < order.size() && i < static_cast<std::size_t>(kHomes); ++i) home[order[i]] = static_cast<int>(i);
+  for (std::size_t i = 0; i < order.size() && i < static_cast<std::size_t>(kHomes); ++i)
+    home[order[i]] = static_cast<int>(i);
   return home;
 }
 
@@ -237,8 +247,8 @@ std::vector<std::uint16_t> live_after(const Program& p) {
 
 // A call of function(a[, b[, c]]), its value in x0. The homes read later (live) are kept in
 // their frame slots across it (every SSE register is the callee's to change).
-void emit_call(Emitter& e, const Program& p, const Instruction& in, std::uint16_t live, std::uintptr_t function,
-               int count) {
+void emit_call(Emitter& e, const Program& p, const Instruction& in, std::uint16_t live,
+               std::uintptr_t function, int count) {
   const std::uint16_t keep =
       static_cast<std::uint16_t>(live & ~(p.home[in.dst] >= 0 ? (1u << p.home[in.dst]) : 0u));
   std::vector<std::uint16_t> kept;
@@ -257,13 +267,14 @@ void emit_call(Emitter& e, const Program& p, const Instruction& in, std::uint16_
 
 void emit_epilogue(Emitter& e) {
   e.byte(0x48), e.byte(0x83), e.byte(0xC4), e.byte(0x08);  // add rsp, 8
-  e.byte(0x41), e.byte(0x5F);                               // pop r15
-  e.byte(0x5B);                                             // pop rbx
-  e.byte(0xC3);                                             // ret
+  e.byte(0x41), e.byte(0x5F);                              // pop r15
+  e.byte(0x5B);                                            // pop rbx
+  e.byte(0xC3);                                            // ret
 }
 
 // The machine code; data_address_at: where the data's address is to be written (8 bytes).
-Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_register, std::size_t& data_address_at) {
+Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_register,
+             std::size_t& data_address_at) {
   Emitter e;
   // Prologue: endbr64 (a no-op where indirect branch tracking is off); push rbx; push r15;
   // sub rsp, 8 (the stack 16-byte aligned for calls); mov rbx, rsi; mov r15, imm64.
@@ -320,13 +331,20 @@ Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_reg
         break;
     }
     switch (op) {
-      case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: {
-        const std::uint8_t code = op == Op::Add ? kAdd : op == Op::Sub ? kSub : op == Op::Mul ? kMul : kDiv;
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div: {
+        const std::uint8_t code = op == Op::Add   ? kAdd
+                                  : op == Op::Sub ? kSub
+                                  : op == Op::Mul ? kMul
+                                                  : kDiv;
         e.load(0, a);
         e.sse(kF2, code, 0, b);
         break;
       }
-      case Op::MulAdd: case Op::MulSub:
+      case Op::MulAdd:
+      case Op::MulSub:
         e.load(0, a);
         e.sse(kF2, kMul, 0, b);
         e.sse(kF2, op == Op::MulAdd ? kAdd : kSub, 0, c);
@@ -340,15 +358,18 @@ Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_reg
       case Op::Move:
         e.load(0, a);
         break;
-      case Op::Neg: case Op::Abs:
+      case Op::Neg:
+      case Op::Abs:
         e.load(0, a);
-        e.sse(k66, op == Op::Neg ? kXor : kAnd, 0, memory(kR15, op == Op::Neg ? kSignMask : kAbsMask));
+        e.sse(k66, op == Op::Neg ? kXor : kAnd, 0,
+              memory(kR15, op == Op::Neg ? kSignMask : kAbsMask));
         break;
       case Op::Sqrt:
         e.load(0, a);
         e.sse(kF2, kSqrt, 0, xmm(0));
         break;
-      case Op::Step: case Op::StepSub:
+      case Op::Step:
+      case Op::StepSub:
         // (t >= 0) as 0 <= t: false for NaN.
         e.load(1, a);
         if (op == Op::StepSub) e.sse(kF2, kSub, 1, b);
@@ -356,16 +377,25 @@ Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_reg
         e.sse(kF2, kCmp, 0, xmm(1), kLe);
         e.sse(k66, kAnd, 0, memory(kR15, kOne));
         break;
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne: {
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::Eq:
+      case Op::Ne: {
         // a > b as b < a, a >= b as b <= a; the ordered predicates are false for NaN, != true.
         const bool swap = op == Op::Gt || op == Op::Ge;
-        const int predicate = op == Op::Eq ? kEq : op == Op::Ne ? kNeq : (op == Op::Lt || op == Op::Gt) ? kLt : kLe;
+        const int predicate = op == Op::Eq                     ? kEq
+                              : op == Op::Ne                   ? kNeq
+                              : (op == Op::Lt || op == Op::Gt) ? kLt
+                                                               : kLe;
         e.load(0, swap ? b : a);
         e.sse(kF2, kCmp, 0, swap ? a : b, predicate);
         e.sse(k66, kAnd, 0, memory(kR15, kOne));
         break;
       }
-      case Op::And: case Op::Or:
+      case Op::And:
+      case Op::Or:
         e.zero(1);
         e.load(0, a);
         e.sse(kF2, kCmp, 0, xmm(1), kNeq);
@@ -452,7 +482,7 @@ Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_reg
         e.sse(kF2, kMul, 1, xmm(3));                  // limit * gap
         e.sse(k66, kAnd, 4, memory(kR15, kAbsMask));  // |e|
         e.sse(k66, kUcomi, 4, xmm(1));
-        const std::size_t done = e.jump_if(kBelow);   // p, in x0
+        const std::size_t done = e.jump_if(kBelow);  // p, in x0
         e.land(small);
         e.land(large);
         emit_call(e, p, in, live[i], reinterpret_cast<std::uintptr_t>(&pow_of_two_exponent), 1);
@@ -490,10 +520,9 @@ bool NativeProgram::supported() {
   return !switched_off;
 }
 
-std::shared_ptr<const NativeProgram> NativeProgram::compile(const std::vector<Instruction>& code,
-                                                            const std::vector<double>& constants,
-                                                            const std::vector<std::uint16_t>& variable_of_register,
-                                                            std::size_t register_count) {
+std::shared_ptr<const NativeProgram> NativeProgram::compile(
+    const std::vector<Instruction>& code, const std::vector<double>& constants,
+    const std::vector<std::uint16_t>& variable_of_register, std::size_t register_count) {
   if (!supported() || !translatable(code, register_count)) return nullptr;
   Program p{code, constants.size(), variable_of_register.size(), register_count, {}};
   p.home = assign_homes(p);
@@ -527,7 +556,8 @@ std::shared_ptr<const NativeProgram> NativeProgram::compile(const std::vector<In
   put_double(kTrustedHigh, K::kTrustedHigh);
   put_double(kTrustedLimit, K::kTrustedLimit);
   put_double(kLimit, K::kLimit);
-  if (!constants.empty()) std::memcpy(data.data() + kConstants, constants.data(), 8 * constants.size());
+  if (!constants.empty())
+    std::memcpy(data.data() + kConstants, constants.data(), 8 * constants.size());
   const std::size_t code_at = (data.size() + 63) / 64 * 64;
   const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
   const std::size_t bytes = (code_at + e.bytes.size() + page - 1) / page * page;
@@ -560,10 +590,14 @@ NativeProgram::~NativeProgram() {
 
 #else  // no native code on this platform
 
-bool NativeProgram::supported() { return false; }
+bool NativeProgram::supported() {
+  return false;
+}
 
-std::shared_ptr<const NativeProgram> NativeProgram::compile(const std::vector<Instruction>&, const std::vector<double>&,
-                                                            const std::vector<std::uint16_t>&, std::size_t) {
+std::shared_ptr<const NativeProgram> NativeProgram::compile(const std::vector<Instruction>&,
+                                                            const std::vector<double>&,
+                                                            const std::vector<std::uint16_t>&,
+                                                            std::size_t) {
   return nullptr;
 }
 

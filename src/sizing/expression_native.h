@@ -39,10 +39,9 @@ class NativeProgram {
   // Machine code for `code` (the per-point program: registers [0, constants.size()) hold the
   // constants, the next variable_of_register.size() ones the variables, temporaries follow, up
   // to register_count). Null where native code is not available.
-  static std::shared_ptr<const NativeProgram> compile(const std::vector<Instruction>& code,
-                                                      const std::vector<double>& constants,
-                                                      const std::vector<std::uint16_t>& variable_of_register,
-                                                      std::size_t register_count);
+  static std::shared_ptr<const NativeProgram> compile(
+      const std::vector<Instruction>& code, const std::vector<double>& constants,
+      const std::vector<std::uint16_t>& variable_of_register, std::size_t register_count);
   // True where compile() can give code: the platform, and FRONTMESH_NATIVE_EXPRESSIONS is not 0
   // (not whether the system will allow the mapping).
   static bool supported();

@@ -21,10 +21,11 @@ inline double sqrt_pow(double a) { return a == -INFINITY ? INFINITY : std::sqrt(
 // and for 2^-16 <= |a| <= 2^16, |2 ln a| <= 32 ln 2, so that second part is below 0.001 ulp and
 // the error below 0.512 ulp: while |e| stays below 0.48 of the gap the neighbour is out of reach
 // and pow(a, 2) is p (elsewhere 0.45, from the 0.54 bound). On the NACA fields one square in 16
-// falls back to pow (100,659 of 1.62 million at 1e5 triangles; one in 7 with 0.45). (Checked on 50 million values of that range: pow(a, 2) != a*a on 42,806 of them, all
-// with |e| at 0.4916 of the gap or more; tests/expression checks SquarePow against the libm at
-// hand, in the window between 0.45 and 0.48 too.) Near a tie, and for magnitudes where the split
-// could overflow or the error underflow, pow itself decides.
+// falls back to pow (100,659 of 1.62 million at 1e5 triangles; one in 7 with 0.45). (Checked on
+// 50 million values of that range: pow(a, 2) != a*a on 42,806 of them, all with |e| at 0.4916 of
+// the gap or more; tests/expression checks SquarePow against the libm at hand, in the window
+// between 0.45 and 0.48 too.) Near a tie, and for magnitudes where the split could overflow or
+// the error underflow, pow itself decides.
 // The library's pow(a, 2): g++ rewrites a literal std::pow(a, 2.0) as a*a, even without
 // -ffast-math, so the exponent is read from a volatile.
 double pow_of_two_exponent(double a);

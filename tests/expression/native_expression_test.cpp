@@ -139,8 +139,9 @@ TEST(NativeExpression, LargeFramesAndManyVariables) {
   std::string text;
   for (int k = 0; k < 40; ++k) names.push_back("v" + std::to_string(k));
   for (int k = 0; k < 150; ++k) {
-    text += (k ? "+" : "") + names[static_cast<std::size_t>(k % 40)] + "*" + std::to_string(1.0 + k / 64.0) + "^(" +
-            names[static_cast<std::size_t>((k * 7) % 40)] + ">0)";
+    const std::string& a = names[static_cast<std::size_t>(k % 40)];
+    const std::string& b = names[static_cast<std::size_t>((k * 7) % 40)];
+    text += (k ? "+" : "") + a + "*" + std::to_string(1.0 + k / 64.0) + "^(" + b + ">0)";
   }
   const Pair p = compile_both(text, names);
   EXPECT_GT(p.interpreted.register_count(), 64u);
@@ -171,7 +172,8 @@ class Random {
   std::size_t below(std::size_t n) { return static_cast<std::size_t>(random_() % n); }
   std::string make(int depth) {
     static const char* leaves[] = {"x", "y", "z", "0", "1", "0.5", "-0.25", "3", "x", "y"};
-    static const char* binary[] = {"+", "-", "*", "/", "<", "<=", ">", ">=", "==", "!=", "&&", "||", "+", "*", "-"};
+    static const char* binary[] = {"+", "-", "*", "/", "<", "<=", ">", ">=",
+                                   "==", "!=", "&&", "||", "+", "*", "-"};
     static const char* unary[] = {"sqrt", "abs", "step", "sign", "sin", "exp", "floor", "-"};
     if (depth <= 0 || below(5) == 0) return leaves[below(std::size(leaves))];
     switch (below(6)) {
