@@ -3,6 +3,7 @@
 #include "sizing/expression_native.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
@@ -38,6 +39,10 @@ Helper helper_of(Op op) {
       return nullptr;
   }
 }
+
+// Programs alive (mappings), and the most at once.
+std::atomic<int> live_programs{0};
+constexpr int kMaxPrograms = 4096;
 
 // General-purpose registers by their encoding numbers.
 constexpr int kRdi = 7;   // first argument: the variables (read in the prologue only)
@@ -524,6 +529,10 @@ std::shared_ptr<const NativeProgram> NativeProgram::compile(
     const std::vector<Instruction>& code, const std::vector<double>& constants,
     const std::vector<std::uint16_t>& variable_of_register, std::size_t register_count) {
   if (!supported() || !translatable(code, register_count)) return nullptr;
+  // Each program is a mapping of its own, and the system limits their number (vm.max_map_count,
+  // 65530 by default, shared with malloc): past kMaxPrograms at once the interpreter runs (the
+  // same values).
+  if (live_programs.load(std::memory_order_relaxed) >= kMaxPrograms) return nullptr;
   Program p{code, constants.size(), variable_of_register.size(), register_count, {}};
   p.home = assign_homes(p);
   std::size_t data_address_at = 0;
@@ -562,6 +571,7 @@ std::shared_ptr<const NativeProgram> NativeProgram::compile(
   const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
   const std::size_t bytes = (code_at + e.bytes.size() + page - 1) / page * page;
 
+  std::shared_ptr<NativeProgram> program(new NativeProgram);
   void* mapping = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (mapping == MAP_FAILED) return nullptr;
   auto* base = static_cast<std::uint8_t*>(mapping);
@@ -573,8 +583,8 @@ std::shared_ptr<const NativeProgram> NativeProgram::compile(
     munmap(mapping, bytes);
     return nullptr;
   }
-  std::shared_ptr<NativeProgram> program(new NativeProgram);
   program->mapping_ = mapping;
+  live_programs.fetch_add(1, std::memory_order_relaxed);
   program->bytes_ = bytes;
   program->frame_size_ = register_count;
   Entry entry = nullptr;
@@ -585,7 +595,9 @@ std::shared_ptr<const NativeProgram> NativeProgram::compile(
 }
 
 NativeProgram::~NativeProgram() {
-  if (mapping_) munmap(mapping_, bytes_);
+  if (!mapping_) return;
+  munmap(mapping_, bytes_);
+  live_programs.fetch_sub(1, std::memory_order_relaxed);
 }
 
 #else  // no native code on this platform

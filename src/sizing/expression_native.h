@@ -16,10 +16,11 @@
 // The code is written into an anonymous mapping that is then made read-and-execute (never
 // writable and executable at once). Where that is refused, on other platforms, or with the
 // environment variable FRONTMESH_NATIVE_EXPRESSIONS=0 (a switch for diagnosis: the values and
-// the meshes are the same either way), compile() returns null and the interpreter runs. The
-// code is made of fixed instruction templates whose only variable parts are register numbers,
-// displacements and the addresses of the library's own functions: nothing of the expression's
-// text is ever executed (its constants sit in the data part of the mapping).
+// the meshes are the same either way), compile() returns null and the interpreter runs; so it
+// does for the programs past 4096 alive at once (each is a mapping, and the system limits
+// their number). The code is made of fixed instruction templates whose only variable parts are
+// register numbers, displacements and the addresses of the library's own functions: nothing of
+// the expression's text is ever executed (its constants sit in the data part of the mapping).
 #pragma once
 
 #include <cstddef>

@@ -164,6 +164,26 @@ TEST(NativeExpression, CopiesOutliveTheOriginal) {
   EXPECT_EQ(copy.evaluate(v), 5.0);
 }
 
+TEST(NativeExpression, PastTheLimitOfMappingsTheInterpreterRuns) {
+  if (!expression_detail::NativeProgram::supported())
+    GTEST_SKIP() << "no native code on this platform";
+  std::vector<CompiledExpression> many;
+  std::size_t native = 0;
+  for (int k = 0; k < 4200; ++k) {
+    many.push_back(CompiledExpression::compile("x*" + std::to_string(k) + "+sqrt(y)", kXyz));
+    native += many.back().is_native();
+  }
+  EXPECT_LE(native, 4096u);
+  EXPECT_GE(native, 4000u);
+  const double v[3] = {1.5, 2.0, 0.0};
+  for (int k = 0; k < 4200; k += 97) {
+    EXPECT_EQ(many[static_cast<std::size_t>(k)].evaluate(v), 1.5 * k + std::sqrt(2.0)) << k;
+  }
+  EXPECT_FALSE(CompiledExpression::compile("x+y", kXyz).is_native());
+  many.clear();  // the mappings are given back
+  EXPECT_TRUE(CompiledExpression::compile("x+y", kXyz).is_native());
+}
+
 // Random expressions built from the operations that have native code, mixed with calls, as
 // text; each compiled both ways and compared at random and special points.
 class Random {
