@@ -148,6 +148,9 @@ class SizeField {
   // The same with the background field's value at p given (ignored without a background field).
   double combine(Vec2 p, double background, double point_lc) const;
   double finish(Vec2 p, double raw) const;
+  // Throws the InvalidSizeField of a size that is `what` at p ("infinite", "NaN"; null: the value
+  // raw); out of line, so that combine() and finish() stay small enough to be inlined.
+  [[noreturn]] void throw_invalid(Vec2 p, const char* what, double raw = 0.0) const;
   // Builds graded_ from a copy of this field without it (and the curvature samples as sources).
   void grade();
 

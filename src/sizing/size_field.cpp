@@ -219,12 +219,7 @@ double SizeField::combine(Vec2 p, double background, double point_lc) const {
   double raw = INFINITY;  // "no source"
   if (background_) {
     raw = background;
-    if (std::isinf(raw)) {
-      throw InvalidSizeField(fmt::format("{} is infinite at ({:.17g}, {:.17g}); a mesh size must be positive and "
-                                         "finite everywhere in the domain",
-                                         describe(), p.x, p.y),
-                             where_);
-    }
+    if (std::isinf(raw)) throw_invalid(p, "infinite");
   }
   if (point_lc > 0.0) raw = std::fmin(raw, point_lc);
   if (point_lc == 0.0 && extension_) raw = std::fmin(raw, extension_->value(p));
@@ -232,23 +227,21 @@ double SizeField::combine(Vec2 p, double background, double point_lc) const {
 }
 
 double SizeField::finish(Vec2 p, double raw) const {
-  if (std::isnan(raw)) {
-    throw InvalidSizeField(fmt::format("{} is NaN at ({:.17g}, {:.17g}); a mesh size must be positive and "
-                                       "finite everywhere in the domain",
-                                       describe(), p.x, p.y),
-                           where_);
-  }
+  if (std::isnan(raw)) throw_invalid(p, "NaN");
   if (raw == INFINITY && !background_) raw = fallback_;
   double h = std::clamp(raw, min_, max_);
   if (h >= 1e22 && !background_) h = fallback_;
   h *= factor_;
-  if (!(h > 0.0) || !std::isfinite(h)) {
-    throw InvalidSizeField(fmt::format("{} is {} at ({:.17g}, {:.17g}); a mesh size must be positive and "
-                                       "finite everywhere in the domain",
-                                       describe(), raw, p.x, p.y),
-                           where_);
-  }
+  if (!(h > 0.0) || !std::isfinite(h)) throw_invalid(p, nullptr, raw);
   return h;
+}
+
+[[gnu::cold, gnu::noinline]] void SizeField::throw_invalid(Vec2 p, const char* what, double raw) const {
+  const std::string value = what ? std::string(what) : fmt::format("{}", raw);
+  throw InvalidSizeField(fmt::format("{} is {} at ({:.17g}, {:.17g}); a mesh size must be positive and "
+                                     "finite everywhere in the domain",
+                                     describe(), value, p.x, p.y),
+                         where_);
 }
 
 double SizeField::operator()(Vec2 p) const {
