@@ -87,8 +87,9 @@ constexpr std::uint8_t kMovLoad = 0x10, kMovStore = 0x11, kMovapd = 0x28, kSqrt 
                        kSub = 0x5C, kDiv = 0x5E, kCmp = 0xC2, kUcomi = 0x2E;
 // cmpsd predicates.
 constexpr int kEq = 0, kLt = 1, kLe = 2, kNeq = 4;
-constexpr std::uint8_t kBelow = 0x82, kAboveOrEqual = 0x83, kNotEqual = 0x85, kAbove = 0x87,
-                       kParity = 0x8A;
+// jcc rel32 condition codes (after 0F).
+constexpr std::uint8_t kBelow = 0x82, kAboveOrEqual = 0x83, kEqual = 0x84, kNotEqual = 0x85,
+                       kAbove = 0x87, kParity = 0x8A;
 
 class Emitter {
  public:
@@ -145,13 +146,7 @@ class Emitter {
     u32(0);
     return bytes.size() - 4;
   }
-  std::size_t jump_if_equal() {
-    byte(0x0F);
-    byte(0x84);
-    u32(0);
-    return bytes.size() - 4;
-  }
-  // jcc rel32 (cc: 0x82 below, 0x83 above or equal, 0x85 not equal, 0x87 above, 0x8A parity).
+  // jcc rel32 (cc: one of the condition codes above).
   std::size_t jump_if(std::uint8_t cc) {
     byte(0x0F);
     byte(cc);
@@ -325,7 +320,7 @@ Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_reg
         e.zero(1);
         e.sse(k66, kUcomi, x, xmm(1));
         e.byte(0x7A), e.byte(0x06);  // jp over the je: NaN does not jump
-        fixups.emplace_back(e.jump_if_equal(), in.dst);
+        fixups.emplace_back(e.jump_if(kEqual), in.dst);
         continue;
       }
       case Op::Return:
