@@ -31,7 +31,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-BASE_TRIANGLES = {"f5": 980.0, "f6": 1980.0}
+from naca_case import BASE_TRIANGLES, make_case
 
 
 def timed(command, cwd=None, repeat=1):
@@ -78,10 +78,8 @@ def main():
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for n in sizes:
-            scale = math.sqrt(BASE_TRIANGLES[args.func] / n)
             geo = os.path.join(tmp, "case.geo")
-            subprocess.run([sys.executable, os.path.join(ROOT, "examples/make_naca0012.py"), "--func", args.func,
-                            "--scale", repr(scale), "--out", geo], check=True, stdout=subprocess.DEVNULL)
+            make_case(geo, n, args.func)
             msh, report, node = (os.path.join(tmp, x) for x in ("fm.msh", "fm.json", "fm.node"))
             command = [args.frontmesh, geo, "-q", "-o", msh, "--binary", "--report", report]
             if args.threads != 1:

@@ -20,7 +20,6 @@ about 3 minutes). Needs valgrind (Debian package valgrind).
 """
 import argparse
 import filecmp
-import math
 import os
 import re
 import subprocess
@@ -29,7 +28,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-BASE_TRIANGLES = {"f5": 980.0, "f6": 1980.0}
+from naca_case import BASE_TRIANGLES, make_case
 
 # Parts of the pipeline by the function names cachegrind reports (first match wins; the names
 # are those of the symbols, so inlined helpers count in the part that inlined them).
@@ -122,9 +121,7 @@ def main():
     with tempfile.TemporaryDirectory() as workdir:
         for n in [float(s) for s in args.sizes.split(",")]:
             geo = os.path.join(workdir, "case.geo")
-            scale = math.sqrt(BASE_TRIANGLES[args.func] / n)
-            subprocess.run([sys.executable, os.path.join(ROOT, "examples/make_naca0012.py"), "--func", args.func,
-                            "--scale", repr(scale), "--out", geo], check=True, stdout=subprocess.DEVNULL)
+            make_case(geo, n, args.func)
             counts, msh = cachegrind(args.frontmesh, geo, workdir, "new")
             parts = by_part(counts)
             print("\nN = %g (%s), instructions:\n" % (n, args.func))

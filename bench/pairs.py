@@ -14,15 +14,11 @@ whether the two wrote the same mesh, byte for byte.
 import argparse
 import filecmp
 import json
-import math
 import os
 import subprocess
-import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-BASE_TRIANGLES = {"f5": 980.0, "f6": 1980.0}
+from naca_case import BASE_TRIANGLES, make_case
 
 
 def main():
@@ -35,9 +31,7 @@ def main():
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as workdir:
         geo = os.path.join(workdir, "case.geo")
-        scale = math.sqrt(BASE_TRIANGLES[args.func] / args.size)
-        subprocess.run([sys.executable, os.path.join(ROOT, "examples/make_naca0012.py"), "--func", args.func,
-                        "--scale", repr(scale), "--out", geo], check=True, stdout=subprocess.DEVNULL)
+        make_case(geo, args.size, args.func)
         runs = {"old": [], "new": []}
         for i in range(args.pairs):
             for tag in ("old", "new") if i % 2 == 0 else ("new", "old"):

@@ -4,7 +4,6 @@
 // same values, bit for bit (NaNs of any sign count as equal), at fixed points that include
 // zeros of both signs, infinities, NaN, subnormal and huge values. The first byte picks the
 // power mode (ExpressionOptions::Powers).
-#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "expression/muparser_reference.h"
 #include "frontmesh/core.h"
 #include "sizing/expression.h"
 
@@ -22,11 +22,8 @@ namespace {
 
 using frontmesh::CompiledExpression;
 using frontmesh::ExpressionOptions;
+using expression_test::same;  // bit for bit, or both NaN
 
-bool same(double a, double b) {
-  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
 
 [[noreturn]] void fail(const std::string& text, const std::string& what) {
   std::fprintf(stderr, "expression: %s\n--- text ---\n%s\n", what.c_str(), text.c_str());

@@ -1122,28 +1122,22 @@ bool CompiledExpression::uses_variable(std::size_t k) const {
 
 double CompiledExpression::evaluate(const double* variable_values) const {
   if (is_constant_) return constant_value_;
-  if (native_) {
-    // The frame holds the temporaries without a register of their own (uninitialised: the code
-    // writes a slot before it reads it, as the interpreter does its registers).
-    if (register_count_ <= kSmallFrame) {
-      double frame[kSmallFrame];
-      return native_->run(variable_values, frame);
-    }
-    std::array<double, kMaxRegisters> frame;
-    return native_->run(variable_values, frame.data());
-  }
-  const std::size_t constants = constants_.size();
-  const std::size_t variables = variable_of_register_.size();
+  // r: the register file. The machine code keeps its constants and most values elsewhere and
+  // uses r as its frame for the rest (uninitialised: it writes a slot before it reads it).
+  auto run = [&](double* r) {
+    if (native_) return native_->run(variable_values, r);
+    const std::size_t constants = constants_.size();
+    std::copy_n(constants_.data(), constants, r);
+    for (std::size_t k = 0; k < variable_of_register_.size(); ++k)
+      r[constants + k] = variable_values[variable_of_register_[k]];
+    return interpret(code_.data(), r);
+  };
   if (register_count_ <= kSmallFrame) {
     double r[kSmallFrame];
-    std::copy_n(constants_.data(), constants, r);
-    for (std::size_t k = 0; k < variables; ++k) r[constants + k] = variable_values[variable_of_register_[k]];
-    return interpret(code_.data(), r);
+    return run(r);
   }
   std::array<double, kMaxRegisters> r;
-  std::copy_n(constants_.data(), constants, r.data());
-  for (std::size_t k = 0; k < variables; ++k) r[constants + k] = variable_values[variable_of_register_[k]];
-  return interpret(code_.data(), r.data());
+  return run(r.data());
 }
 
 void CompiledExpression::evaluate_many(const double* const* columns, std::size_t n, double* out) const {

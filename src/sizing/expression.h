@@ -5,8 +5,9 @@
 // calls, no allocation and no mutable state per evaluation (the registers live on the caller's
 // stack), so one CompiledExpression may be evaluated from many threads at once. On x86-64 with
 // the System V calling convention, evaluate() runs the per-point bytecode translated once into
-// machine code instead (expression_native.h: the same operations, the same values, about 4 times
-// faster on the paper's size functions); evaluate_many keeps its block interpreter.
+// machine code instead (expression_native.h: the same operations, the same values, 3.4 to 6
+// times faster on the paper's size function (5) by bench_expression); evaluate_many keeps its
+// block interpreter.
 //
 // Compilation: a recursive-descent parser builds a hash-consed expression DAG (identical
 // sub-expressions become one node, so `step(0.5-x)` written four times is computed once), folding

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "frontmesh/core.h"
 #include "sizing/expression_ops.h"
 
 #if defined(__x86_64__) && !defined(_WIN32)
@@ -499,17 +500,6 @@ Emitter emit(const Program& p, const std::vector<std::uint16_t>& variable_of_reg
   return e;
 }
 
-// Which operations the code generator knows: the native ones above, and a helper for the rest.
-bool translatable(const std::vector<Instruction>& code, std::size_t registers) {
-  for (const Instruction& in : code) {
-    const Op op = static_cast<Op>(in.op);
-    if (op == Op::Jump || op == Op::JumpIfZero || op == Op::Return) continue;
-    if (op == Op::Const || op == Op::Var) return false;
-    if (in.dst >= registers) return false;
-  }
-  return !code.empty();
-}
-
 }  // namespace
 
 bool NativeProgram::supported() {
@@ -523,7 +513,9 @@ bool NativeProgram::supported() {
 std::shared_ptr<const NativeProgram> NativeProgram::compile(
     const std::vector<Instruction>& code, const std::vector<double>& constants,
     const std::vector<std::uint16_t>& variable_of_register, std::size_t register_count) {
-  if (!supported() || !translatable(code, register_count)) return nullptr;
+  // The code of a non-constant expression: value operations, jumps, at least one Return.
+  FRONTMESH_ASSERT(!code.empty());
+  if (!supported()) return nullptr;
   // Each program is a mapping of its own, and the system limits their number (vm.max_map_count,
   // 65530 by default, shared with malloc): past kMaxPrograms at once the interpreter runs (the
   // same values).
@@ -581,7 +573,6 @@ std::shared_ptr<const NativeProgram> NativeProgram::compile(
   program->mapping_ = mapping;
   live_programs.fetch_add(1, std::memory_order_relaxed);
   program->bytes_ = bytes;
-  program->frame_size_ = register_count;
   Entry entry = nullptr;
   const void* start = base + code_at;
   std::memcpy(&entry, &start, sizeof entry);

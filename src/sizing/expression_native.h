@@ -6,7 +6,7 @@
 // (Linux and the BSDs), the per-point program is also translated, once, into straight machine code:
 // the bytecode's temporaries and variables live in SSE registers where there are enough (in a
 // frame in memory otherwise), constants are memory operands, and each arithmetic, comparison,
-// select and jump instruction becomes one to seven SSE2 instructions performing the very IEEE
+// select and jump instruction becomes a few SSE2 instructions performing the very IEEE
 // operations of the interpreter. Every other operation (pow, sin, min, the square by SquarePow,
 // ...) calls a function that computes it with the interpreter's expression, from the same list
 // (expression_ops.h). So the values are the interpreter's, bit for bit (tests/expression checks
@@ -34,7 +34,7 @@ namespace frontmesh::expression_detail {
 
 class NativeProgram {
  public:
-  // variables: the caller's variable values; frame: scratch of frame_size() doubles.
+  // variables: the caller's variable values; frame: scratch of register_count doubles.
   using Entry = double (*)(const double* variables, double* frame);
 
   // Machine code for `code` (the per-point program: registers [0, constants.size()) hold the
@@ -52,8 +52,6 @@ class NativeProgram {
   ~NativeProgram();
 
   double run(const double* variables, double* frame) const { return entry_(variables, frame); }
-  std::size_t frame_size() const { return frame_size_; }
-  std::size_t code_bytes() const { return bytes_; }
 
  private:
   NativeProgram() = default;
@@ -61,7 +59,6 @@ class NativeProgram {
   void* mapping_ = nullptr;
   std::size_t bytes_ = 0;
   Entry entry_ = nullptr;
-  std::size_t frame_size_ = 0;
 };
 
 }  // namespace frontmesh::expression_detail

@@ -21,6 +21,7 @@
 #include <muParser.h>
 
 #include "frontmesh/sizing.h"
+#include "sizing/expression.h"
 
 namespace expression_test {
 
