@@ -31,7 +31,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-from naca_case import BASE_TRIANGLES, make_case
+sys.path.insert(0, HERE)  # naca_case, beside this script, also when loaded by path
+from naca_case import BASE_TRIANGLES, make_case  # noqa: E402
 
 
 def timed(command, cwd=None, repeat=1):

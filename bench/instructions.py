@@ -28,7 +28,8 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-from naca_case import BASE_TRIANGLES, make_case
+sys.path.insert(0, HERE)  # naca_case, beside this script, also when loaded by path
+from naca_case import BASE_TRIANGLES, make_case  # noqa: E402
 
 # Parts of the pipeline by the function names cachegrind reports (first match wins; the names
 # are those of the symbols, so inlined helpers count in the part that inlined them).

@@ -16,9 +16,11 @@ import filecmp
 import json
 import os
 import subprocess
+import sys
 import tempfile
 
-from naca_case import BASE_TRIANGLES, make_case
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # naca_case, beside this script
+from naca_case import BASE_TRIANGLES, make_case  # noqa: E402
 
 
 def main():
