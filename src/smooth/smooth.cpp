@@ -126,17 +126,23 @@ struct Star {
     return {pbx, pby, pcx, pcy, pbx * pcy - pby * pcx, (pbx * pbx + pby * pby) + rim2[i] + (pcx * pcx + pcy * pcy)};
   }
 
+  // The plain comparison of all_ccw on its own, for the packed loops: when it holds for every
+  // triangle (almost every trial), all_ccw is not called at all.
+  [[gnu::always_inline]] static bool clearly_ccw(const Terms& t) { return t.area2 > 1e-14 * t.squares; }
+
   // The worst alpha of the star with the vertex at p, or -1 if a triangle would not be
   // counter-clockwise.
   double worst(Vec2 p) const {
     alignas(16) double a2[kCapacity], sq[kCapacity], alpha[kCapacity];
+    double unsure = 0.0;  // 1 once a triangle is not clearly counter-clockwise
     for (int i = 0; i < padded; ++i) {
       const Terms t = terms(i, p);
       a2[i] = t.area2;
       sq[i] = t.squares;
       alpha[i] = kAlphaNorm * t.area2 / t.squares;
+      unsure = clearly_ccw(t) ? unsure : 1.0;  // this form the vectorizer takes (not a bool or int)
     }
-    if (!all_ccw(p, a2, sq)) return -1.0;
+    if (unsure != 0.0 && !all_ccw(p, a2, sq)) return -1.0;
     double w = INFINITY;
     for (int i = 0; i < size; ++i) w = std::min(w, alpha[i]);
     return w;
@@ -146,6 +152,7 @@ struct Star {
   // triangle would not be counter-clockwise.
   bool measure(Vec2 p, double& mean, double& worst_alpha, Vec2& gradient) const {
     alignas(16) double a2[kCapacity], sq[kCapacity], alpha[kCapacity], gx[kCapacity], gy[kCapacity];
+    double unsure = 0.0;  // 1 once a triangle is not clearly counter-clockwise
     for (int i = 0; i < padded; ++i) {
       const Terms t = terms(i, p);
       a2[i] = t.area2;
@@ -155,8 +162,9 @@ struct Star {
       const double scale = kAlphaNorm / (t.squares * t.squares);
       gx[i] = scale * (t.squares * rim_y[i] - (2.0 * t.area2) * (t.pbx + t.pcx));
       gy[i] = scale * (t.squares * -rim_x[i] - (2.0 * t.area2) * (t.pby + t.pcy));
+      unsure = clearly_ccw(t) ? unsure : 1.0;  // this form the vectorizer takes (not a bool or int)
     }
-    if (!all_ccw(p, a2, sq)) return false;
+    if (unsure != 0.0 && !all_ccw(p, a2, sq)) return false;
     double sum = 0.0, w = INFINITY;
     Vec2 g{0, 0};
     for (int i = 0; i < size; ++i) {
