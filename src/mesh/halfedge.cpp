@@ -163,25 +163,34 @@ std::size_t HalfEdgeMesh::make_delaunay(int threads) {
       }
       m = 0;
     };
-    std::uint32_t last = static_cast<std::uint32_t>(std::min(origin_.size(), (c + 1) * kChunk));
-    for (std::uint32_t e = static_cast<std::uint32_t>(c * kChunk); e < last; ++e) {
-      const std::uint32_t f = twin_[e];
-      if (f == kNone || f < e) continue;
-      // As locally_delaunay(e): d, opposite to e's edge in f's triangle, against the circle of e's.
-      const Vec2 a = points_[origin_[e]], b = points_[origin_[next(e)]], apex = points_[origin_[prev(e)]];
-      const Vec2 d = points_[origin_[prev(f)]];
-      coordinates[0][m] = a.x;
-      coordinates[1][m] = a.y;
-      coordinates[2][m] = b.x;
-      coordinates[3][m] = b.y;
-      coordinates[4][m] = apex.x;
-      coordinates[5][m] = apex.y;
-      coordinates[6][m] = d.x;
-      coordinates[7][m] = d.y;
-      edges[m] = e;
-      if (++m == kBlock) test_block();
+    const std::uint32_t first = static_cast<std::uint32_t>(c * kChunk);
+    const std::uint32_t last = static_cast<std::uint32_t>(std::min(origin_.size(), (c + 1) * kChunk));
+    // A block of half-edges at a time: first the ones to test (an edge on its smaller half-edge),
+    // picked without a branch (which half of a pair comes first is as good as random, so a branch
+    // on it is mispredicted about every other time); then their quads.
+    for (std::uint32_t begin = first; begin < last; begin += kBlock) {
+      const std::uint32_t end = std::min<std::uint32_t>(last, begin + kBlock);
+      for (std::uint32_t e = begin; e < end; ++e) {
+        const std::uint32_t f = twin_[e];
+        edges[m] = e;
+        m += static_cast<std::size_t>((f != kNone) & (f > e));
+      }
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::uint32_t e = edges[i], f = twin_[e];
+        // As locally_delaunay(e): d, opposite to e's edge in f's triangle, against the circle of e's.
+        const Vec2 a = points_[origin_[e]], b = points_[origin_[next(e)]], apex = points_[origin_[prev(e)]];
+        const Vec2 d = points_[origin_[prev(f)]];
+        coordinates[0][i] = a.x;
+        coordinates[1][i] = a.y;
+        coordinates[2][i] = b.x;
+        coordinates[3][i] = b.y;
+        coordinates[4][i] = apex.x;
+        coordinates[5][i] = apex.y;
+        coordinates[6][i] = d.x;
+        coordinates[7][i] = d.y;
+      }
+      test_block();
     }
-    test_block();
   });
   std::vector<std::uint32_t> stack;
   for (const std::vector<std::uint32_t>& f : failing) stack.insert(stack.end(), f.begin(), f.end());
