@@ -173,6 +173,8 @@ std::size_t HalfEdgeMesh::make_delaunay(int threads) {
       for (std::uint32_t e = begin; e < end; ++e) {
         const std::uint32_t f = twin_[e];
         edges[m] = e;
+        // The twin's apex, read by the second loop, is far in memory: asked for now.
+        __builtin_prefetch(&origin_[prev(f != kNone ? f : e)]);
         m += static_cast<std::size_t>((f != kNone) & (f > e));
       }
       for (std::size_t i = 0; i < m; ++i) {
