@@ -77,11 +77,14 @@ class HalfEdgeMesh {
   // Lawson's flips until every edge is locally Delaunay; edges without a twin never flip.
   // Returns the number of flips. The edges are tested on up to `threads` threads (0 = all
   // cores); the result does not depend on the count.
-  std::size_t make_delaunay(int threads = 1);
+  // When `flipped` is given, the four corners of each flip are appended to it (the vertices whose
+  // stars changed; a vertex may appear more than once).
+  std::size_t make_delaunay(int threads = 1, std::vector<std::uint32_t>* flipped = nullptr);
   // The same, starting from the edges of the stars of the given vertices only (after moving
   // them: a move can only spoil the edges of the moved vertex's star). When they are more than
   // an eighth of the vertices, every edge is tested instead (make_delaunay).
-  std::size_t make_delaunay_around(const std::vector<std::uint32_t>& vertices, int threads = 1);
+  std::size_t make_delaunay_around(const std::vector<std::uint32_t>& vertices, int threads = 1,
+                                   std::vector<std::uint32_t>* flipped = nullptr);
 
   // Calls f(e) for every outgoing half-edge of v, counter-clockwise.
   template <class F>
@@ -103,7 +106,7 @@ class HalfEdgeMesh {
 
  private:
   void rebuild_outgoing();
-  std::size_t lawson(std::vector<std::uint32_t>& stack);
+  std::size_t lawson(std::vector<std::uint32_t>& stack, std::vector<std::uint32_t>* flipped);
   std::vector<Vec2> points_;
   std::vector<std::uint32_t> origin_, twin_, outgoing_;
   std::vector<std::uint8_t> boundary_vertex_;

@@ -38,6 +38,9 @@ struct SmoothOptions {
   // active for the next pass.
   double settle_distance = 0.01;
   double optimisation_threshold = 0.85;
+  // Read the interior stars from a copy of their neighbour rings (one contiguous array) rather
+  // than walking the half-edges; the same result either way, faster (smooth.cpp, Rings).
+  bool star_rings = true;
   const RunMonitor* monitor = nullptr;  // polled per vertex (--time-limit)
   // Threads for the passes (0 = all cores). Blocks of vertices that share no edge move at once,
   // so the mesh is the same for every count (smooth.cpp, Passes).

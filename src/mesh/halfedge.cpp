@@ -139,7 +139,7 @@ bool HalfEdgeMesh::locally_delaunay(std::uint32_t e) const {
   return in_circle(a, b, c, d) != Sign::positive;
 }
 
-std::size_t HalfEdgeMesh::make_delaunay(int threads) {
+std::size_t HalfEdgeMesh::make_delaunay(int threads, std::vector<std::uint32_t>* flipped) {
   // Only the edges that fail start the flips (usually few or none). The tests read the mesh
   // only, so chunks of edges are tested on threads; the failing edges are then flipped in edge
   // order, the same whatever the number of threads.
@@ -196,12 +196,13 @@ std::size_t HalfEdgeMesh::make_delaunay(int threads) {
   });
   std::vector<std::uint32_t> stack;
   for (const std::vector<std::uint32_t>& f : failing) stack.insert(stack.end(), f.begin(), f.end());
-  return lawson(stack);
+  return lawson(stack, flipped);
 }
 
-std::size_t HalfEdgeMesh::make_delaunay_around(const std::vector<std::uint32_t>& vertices, int threads) {
+std::size_t HalfEdgeMesh::make_delaunay_around(const std::vector<std::uint32_t>& vertices, int threads,
+                                               std::vector<std::uint32_t>* flipped) {
   // Many vertices: every edge is tested, in memory order (faster than the stars' edges then).
-  if (8 * vertices.size() > vertex_count()) return make_delaunay(threads);
+  if (8 * vertices.size() > vertex_count()) return make_delaunay(threads, flipped);
   // Each edge once: neighbouring stars share their spokes and rims. An edge is marked on its
   // smaller half-edge.
   std::vector<std::uint8_t> queued(origin_.size(), 0);
@@ -221,16 +222,17 @@ std::size_t HalfEdgeMesh::make_delaunay_around(const std::vector<std::uint32_t>&
       push(next(e));
     });
   }
-  return lawson(stack);
+  return lawson(stack, flipped);
 }
 
-std::size_t HalfEdgeMesh::lawson(std::vector<std::uint32_t>& stack) {
+std::size_t HalfEdgeMesh::lawson(std::vector<std::uint32_t>& stack, std::vector<std::uint32_t>* flipped) {
   std::size_t flips = 0;
   while (!stack.empty()) {
     std::uint32_t e = stack.back();
     stack.pop_back();
     if (locally_delaunay(e)) continue;
     std::uint32_t f = twin_[e];
+    if (flipped) flipped->insert(flipped->end(), {origin_[e], origin_[f], origin_[prev(e)], origin_[prev(f)]});
     flip(e);
     ++flips;
     for (std::uint32_t x : {next(e), prev(e), next(f), prev(f)}) {

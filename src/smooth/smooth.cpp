@@ -40,6 +40,8 @@ constexpr double kAlphaNorm = 3.4641016151377544;  // 2 sqrt(3)
 // operations on each lane, so the same values); then the orientation checks; then the sums and
 // the minimum, in triangle order as before. The arrays are filled to an even length (the last
 // triangle repeated), so the packed loop has no odd remainder; the copy is never summed.
+class Rings;
+
 struct Star {
   static constexpr int kCapacity = 64;
   alignas(16) std::array<double, kCapacity> bx, by, cx, cy;
@@ -53,31 +55,29 @@ struct Star {
   Vec2 b(int i) const { return {bx[i], by[i]}; }
   Vec2 c(int i) const { return {cx[i], cy[i]}; }
 
-  bool gather(const HalfEdgeMesh& mesh, std::uint32_t v) {
-    size = 0;
-    bool fits = true;
-    Vec2 p = mesh.point(v);
-    double shortest_square = INFINITY;
-    mean_square = 0.0;
-    mesh.for_outgoing(v, [&](std::uint32_t e) {
-      if (size == kCapacity) {
-        fits = false;
-        return;
-      }
-      const Vec2 pb = mesh.point(mesh.target(e)), pc = mesh.point(mesh.origin(HalfEdgeMesh::prev(e)));
-      const Vec2 rim = pb - pc;
-      bx[size] = pb.x;
-      by[size] = pb.y;
-      cx[size] = pc.x;
-      cy[size] = pc.y;
-      rim_x[size] = rim.x;
-      rim_y[size] = rim.y;
-      rim2[size] = norm2(rim);
-      double square = norm2(p - pb);
-      shortest_square = std::min(shortest_square, square);
-      mean_square += square;
-      ++size;
-    });
+  // The star of v, from its ring when `rings` holds one, else by walking the half-edges; false
+  // when v is in no triangle or in more than kCapacity.
+  bool gather(const HalfEdgeMesh& mesh, const Rings& rings, std::uint32_t v);
+
+ private:
+  // Appends the triangle (v at p, pb, pc).
+  [[gnu::always_inline]] void add(Vec2 p, Vec2 pb, Vec2 pc, double& shortest_square) {
+    const Vec2 rim = pb - pc;
+    bx[size] = pb.x;
+    by[size] = pb.y;
+    cx[size] = pc.x;
+    cy[size] = pc.y;
+    rim_x[size] = rim.x;
+    rim_y[size] = rim.y;
+    rim2[size] = norm2(rim);
+    double square = norm2(p - pb);
+    shortest_square = std::min(shortest_square, square);
+    mean_square += square;
+    ++size;
+  }
+
+  // The even padding and the spoke lengths, once the triangles are in.
+  bool finish(bool fits, double shortest_square) {
     padded = size;
     if (size % 2 == 1) {
       const int last = size - 1;
@@ -96,6 +96,7 @@ struct Star {
     return fits && size > 0;
   }
 
+ public:
   // (v at p, b, c) is counter-clockwise. The floating-point area decides unless it is within its
   // error bound (a few ulps of the squared edge lengths), where the exact predicate decides.
   static bool ccw(Vec2 p, Vec2 b, Vec2 c, double area2, double squares) {
@@ -179,6 +180,79 @@ struct Star {
     return true;
   }
 };
+
+bool interior(const HalfEdgeMesh& mesh, std::uint32_t v) {
+  return !mesh.on_boundary(v) && mesh.outgoing(v) != kNone;
+}
+
+// The neighbours of every interior vertex in one array, in the order Star::gather walks them
+// (counter-clockwise from the vertex's outgoing half-edge: b_0, b_1, ..., b_k-1, the triangles
+// of its star being (v, b_i, b_i+1) and (v, b_k-1, b_0)). Read off the half-edges once, so that a
+// visit reads a star from one short contiguous run instead of following twin after twin.
+//
+// A flip rewrites the two triangles' slots and the outgoing half-edges of its four corners
+// (HalfEdgeMesh::flip), and nothing else that a star walk reads: only those four stars change.
+// Their rings are dropped (drop()), and from then on those vertices walk the half-edges. Either
+// way a star has the same triangles in the same order, so the smoothing computes the same values.
+class Rings {
+ public:
+  // With `build` false, no vertex has a ring (every star is walked).
+  Rings(const HalfEdgeMesh& mesh, bool build) : start_(mesh.vertex_count() + 1, 0) {
+    if (!build) return;
+    ids_.reserve(6 * mesh.vertex_count());
+    for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+      start_[v] = static_cast<std::uint32_t>(ids_.size());
+      if (!interior(mesh, v)) continue;
+      const std::size_t first = ids_.size();
+      mesh.for_outgoing(v, [&](std::uint32_t e) { ids_.push_back(mesh.target(e)); });
+      // Too large a star for Star (the walk refuses it too), or offsets past 31 bits: none.
+      if (ids_.size() - first > static_cast<std::size_t>(Star::kCapacity) || ids_.size() >= kDropped) {
+        ids_.resize(first);
+      }
+    }
+    start_.back() = static_cast<std::uint32_t>(ids_.size());
+  }
+
+  // The ring of v and its length, or nullptr when v has none (walk the half-edges).
+  const std::uint32_t* find(std::uint32_t v, int& length) const {
+    const std::uint32_t begin = start_[v];
+    const std::uint32_t end = start_[v + 1] & ~kDropped;
+    if ((begin & kDropped) || end == begin) return nullptr;
+    length = static_cast<int>(end - begin);
+    return ids_.data() + begin;
+  }
+
+  // The stars of these vertices changed.
+  void drop(const std::vector<std::uint32_t>& vertices) {
+    for (std::uint32_t v : vertices) start_[v] |= kDropped;
+  }
+
+ private:
+  static constexpr std::uint32_t kDropped = std::uint32_t{1} << 31;
+  std::vector<std::uint32_t> start_;  // by vertex, and the end; the high bit: ring dropped
+  std::vector<std::uint32_t> ids_;
+};
+
+bool Star::gather(const HalfEdgeMesh& mesh, const Rings& rings, std::uint32_t v) {
+  size = 0;
+  mean_square = 0.0;
+  const Vec2 p = mesh.point(v);
+  double shortest_square = INFINITY;
+  int length = 0;
+  if (const std::uint32_t* ring = rings.find(v, length)) {
+    for (int i = 0; i < length; ++i) add(p, mesh.point(ring[i]), mesh.point(ring[i + 1 < length ? i + 1 : 0]), shortest_square);
+    return finish(true, shortest_square);
+  }
+  bool fits = true;
+  mesh.for_outgoing(v, [&](std::uint32_t e) {
+    if (size == kCapacity) {
+      fits = false;
+      return;
+    }
+    add(p, mesh.point(mesh.target(e)), mesh.point(mesh.origin(HalfEdgeMesh::prev(e))), shortest_square);
+  });
+  return finish(fits, shortest_square);
+}
 
 // Gradient ascent of the star's mean alpha, with backtracking; the star's worst alpha may not
 // fall below the smaller of `threshold` and its worst alpha at p. Returns the new position (p
@@ -289,10 +363,6 @@ Vec2 smoothing_target(const Star& star, Vec2 p, SmoothTarget rule, const SizeFie
     }
   }
   return weight > 0.0 ? sum / weight : p;
-}
-
-bool interior(const HalfEdgeMesh& mesh, std::uint32_t v) {
-  return !mesh.on_boundary(v) && mesh.outgoing(v) != kNone;
 }
 
 // What the visits of one block of a pass did: the vertices moved (increasing), and counts.
@@ -420,10 +490,15 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   Passes passes(mesh, options);
   std::size_t passes_done = 0;
   std::vector<std::uint32_t> moved;  // vertices moved in the current pass
+  if (options.sweeps <= 0) return stats;
+  Rings rings(mesh, options.star_rings);
+  std::vector<std::uint32_t> flipped;  // the corners of the flips
   auto flip_around_moved = [&] {
     if (!options.delaunay_flips || moved.empty()) return;
-    std::size_t flips = mesh.make_delaunay_around(moved, options.threads);
+    flipped.clear();
+    std::size_t flips = mesh.make_delaunay_around(moved, options.threads, &flipped);
     stats.flips += flips;
+    rings.drop(flipped);
     if (flips > 0) passes.mesh_changed();
   };
   // The later passes revisit only the vertices next to a vertex that moved in the pass before
@@ -454,10 +529,10 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
     }
   };
 
-  if (options.sweeps > 0) all_interior();
+  all_interior();
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     Tally t = passes.run(active, passes_done, [&](std::uint32_t v, Star& star, const SizeField* size, Tally& out) {
-      if (!star.gather(mesh, v)) return;
+      if (!star.gather(mesh, rings, v)) return;
       Vec2 old = mesh.point(v);
       Vec2 target = smoothing_target(star, old, options.target, size);
       double before = star.worst(old);
@@ -481,12 +556,11 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
     ++stats.sweeps;
     ++passes_done;
   }
-  if (options.sweeps <= 0) return stats;
 
   all_interior();
   for (int pass = 0; pass < options.ascent_passes && !active.empty(); ++pass) {
     Tally t = passes.run(active, passes_done, [&](std::uint32_t v, Star& star, const SizeField*, Tally& out) {
-      if (!star.gather(mesh, v)) return;
+      if (!star.gather(mesh, rings, v)) return;
       Vec2 p = mesh.point(v);
       Vec2 q = ascend(star, p, 4, options.optimisation_threshold);
       if (!(q == p)) {
@@ -507,7 +581,7 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   all_interior();
   for (int pass = 0; pass < options.optimisation_passes && !active.empty(); ++pass) {
     Tally t = passes.run(active, passes_done, [&](std::uint32_t v, Star& star, const SizeField*, Tally& out) {
-      if (!star.gather(mesh, v)) return;
+      if (!star.gather(mesh, rings, v)) return;
       Vec2 p = mesh.point(v);
       if (star.worst(p) >= options.optimisation_threshold) return;
       Vec2 q = lift_worst(star, p);

@@ -270,6 +270,41 @@ TEST(HalfEdgeMesh, DelaunayScanGivesTheSameMeshOnThreads) {
   }
 }
 
+// The outgoing half-edges' targets of every vertex, in for_outgoing's order.
+std::vector<std::vector<std::uint32_t>> stars(const HalfEdgeMesh& mesh) {
+  std::vector<std::vector<std::uint32_t>> out(mesh.vertex_count());
+  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    mesh.for_outgoing(v, [&](std::uint32_t e) { out[v].push_back(mesh.target(e)); });
+  }
+  return out;
+}
+
+// make_delaunay reports the four corners of each flip; every vertex whose star walk changed is
+// among them (the smoothing's rings rely on it: smooth.cpp, Rings). Also for the flips started
+// from a few vertices only.
+TEST(HalfEdgeMesh, FlipsReportTheVerticesWhoseStarsChanged) {
+  for (bool around : {false, true}) {
+    HalfEdgeMesh mesh = jittered_grid(60, 0.3);
+    const std::vector<std::vector<std::uint32_t>> before = stars(mesh);
+    std::vector<std::uint32_t> flipped;
+    std::vector<std::uint32_t> some;
+    for (std::uint32_t v = 0; v < mesh.vertex_count(); v += 97) some.push_back(v);
+    const std::size_t flips = around ? mesh.make_delaunay_around(some, 1, &flipped) : mesh.make_delaunay(1, &flipped);
+    EXPECT_GT(flips, around ? 10u : 500u);
+    EXPECT_EQ(flipped.size(), 4 * flips);
+    const std::vector<std::vector<std::uint32_t>> after = stars(mesh);
+    std::vector<bool> reported(mesh.vertex_count(), false);
+    for (std::uint32_t v : flipped) reported[v] = true;
+    std::size_t changed = 0;
+    for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+      if (before[v] == after[v]) continue;
+      ++changed;
+      EXPECT_TRUE(reported[v]) << "vertex " << v << " changed its star but was not reported";
+    }
+    EXPECT_GT(changed, 0u);
+  }
+}
+
 // take() moves out the points, the triangles and their neighbours read off the twins: those of
 // Mesh::compute_neighbours on the same triangles, after flips too; the mesh is left empty.
 TEST(HalfEdgeMesh, TakeGivesTheTrianglesAndTheirNeighbours) {
@@ -338,6 +373,28 @@ TEST(Smooth, SameMeshWhateverTheThreadCount) {
     EXPECT_EQ(s.flips, stats.flips) << threads;
     EXPECT_EQ(mesh.points(), reference.points()) << threads;
     EXPECT_EQ(mesh.triangles(), reference.triangles()) << threads;
+  }
+}
+
+// The stars read from the rings (the default) and walked on the half-edges give the same mesh, bit
+// for bit, on a start that flips many edges (so many rings are dropped on the way), on one
+// thread and on several.
+TEST(Smooth, RingsGiveTheSameMeshAsWalkingTheStars) {
+  for (int threads : {1, 2}) {
+    SmoothOptions options;
+    options.threads = threads;
+    options.star_rings = false;
+    HalfEdgeMesh walked = jittered_grid(160, 0.35);
+    SmoothStats reference = smooth(walked, options);
+    EXPECT_GT(reference.flips, 1000u);
+    options.star_rings = true;
+    HalfEdgeMesh ringed = jittered_grid(160, 0.35);
+    SmoothStats stats = smooth(ringed, options);
+    EXPECT_EQ(stats.moves, reference.moves);
+    EXPECT_EQ(stats.ascended, reference.ascended);
+    EXPECT_EQ(stats.flips, reference.flips);
+    EXPECT_EQ(ringed.points(), walked.points()) << threads;
+    EXPECT_EQ(ringed.triangles(), walked.triangles()) << threads;
   }
 }
 
