@@ -39,7 +39,7 @@ PARTS = [
                         r"NativeProgram|^\?\?\?$"),
     ("predicted count (its own code)", r"CountIntegral|triangle_count_integral|predicted_triangles"),
     ("exact predicates (all stages)", r"incircle|orient2d|segments_intersect"),
-    ("smoothing (stage 4)", r"smooth|Passes|HalfEdgeMesh"),
+    ("smoothing (stage 4)", r"smooth|Passes|HalfEdgeMesh|Star::|Rings"),
     ("advancing front (stage 2)", r"place_interior_points|Advancer|FrontState|QuadIndex|SegmentHeap"),
     ("triangulation (stage 3)", r"triangulate_|Incremental|insertion_order|hilbert|sort_by_first_node"),
     ("quality and report", r"measure_quality|triangle_angles|atan2|report|EdgeBuckets|__tan"),

@@ -54,9 +54,7 @@ void QuadIndex::build_buckets(std::uint32_t node, Vec2 centre, double half, int 
     ++leaf_count_;
     return;
   }
-  std::uint32_t first = static_cast<std::uint32_t>(nodes_.size());
-  nodes_[node].child = first;
-  nodes_.resize(nodes_.size() + 4);
+  const std::uint32_t first = split(node);
   // Partition ids[begin, end) into the four quadrants, in the order locate() uses.
   auto quadrant = [&](std::uint32_t id) {
     return (points[id].x >= centre.x ? 1 : 0) + (points[id].y >= centre.y ? 2 : 0);
@@ -99,9 +97,7 @@ void QuadIndex::build(std::uint32_t node, Vec2 centre, double half, int depth, c
     ++leaf_count_;
     return;
   }
-  std::uint32_t first = static_cast<std::uint32_t>(nodes_.size());
-  nodes_[node].child = first;
-  nodes_.resize(nodes_.size() + 4);
+  const std::uint32_t first = split(node);
   double q = 0.5 * half;
   for (int k = 0; k < 4; ++k) {
     int ex = (k & 1) ? 1 : -1, ey = (k & 2) ? 1 : -1;
@@ -119,24 +115,38 @@ void QuadIndex::build(std::uint32_t node, Vec2 centre, double half, int depth, c
   }
 }
 
-std::uint32_t QuadIndex::locate(Vec2 p, std::uint32_t* path, int* path_length) const {
+std::uint32_t QuadIndex::split(std::uint32_t node) {
+  const std::uint32_t first = static_cast<std::uint32_t>(nodes_.size());
+  nodes_[node].child = first;
+  nodes_.resize(nodes_.size() + 4);
+  parent_.push_back(node);
+  return first;
+}
+
+std::uint32_t QuadIndex::locate(Vec2 p) {
+  if (p.x >= located_.lo.x && p.x < located_.hi.x && p.y >= located_.lo.y && p.y < located_.hi.y) {
+    return located_.leaf;
+  }
   std::uint32_t node = 0;
   Vec2 centre = root_centre_;
   double half = root_half_;
-  int length = 0;
+  Vec2 lo{-INFINITY, -INFINITY}, hi{INFINITY, INFINITY};
   for (;;) {
-    if (path) path[length] = node;
-    ++length;
     const Node& n = nodes_[node];
     if (n.child == kNone) break;
     double q = 0.5 * half;
     int east = p.x >= centre.x ? 1 : 0;
     int north = p.y >= centre.y ? 1 : 0;
+    // The bounds keep the tightest split on each side, so lo <= p < hi holds exactly for the
+    // points this descent sends here.
+    if (east) lo.x = std::max(lo.x, centre.x); else hi.x = std::min(hi.x, centre.x);
+    if (north) lo.y = std::max(lo.y, centre.y); else hi.y = std::min(hi.y, centre.y);
     node = n.child + static_cast<std::uint32_t>(east + 2 * north);
     centre = {centre.x + (east ? q : -q), centre.y + (north ? q : -q)};
     half = q;
   }
-  if (path_length) *path_length = length;
+  // A point with a NaN coordinate is never remembered (no comparison holds for it).
+  located_ = {node, lo, hi};
   return node;
 }
 
@@ -145,7 +155,7 @@ void QuadIndex::insert_point(std::uint32_t id, Vec2 p) {
   ensure(point_prev_, id);
   ensure(point_leaf_, id);
   FRONTMESH_ASSERT(point_leaf_[id] == kNone);
-  std::uint32_t leaf = locate(p, nullptr, nullptr);
+  std::uint32_t leaf = locate(p);
   Node& n = nodes_[leaf];
   point_next_[id] = n.point_head;
   point_prev_[id] = kNone;
@@ -169,13 +179,11 @@ void QuadIndex::insert_segment(std::uint32_t id, Vec2 a, Vec2 b) {
   ensure(segment_leaf_, id);
   FRONTMESH_ASSERT(segment_leaf_[id] == kNone);
   Vec2 mid = 0.5 * (a + b);
-  std::uint32_t path[kMaxDepth + 1];
-  int length = 0;
-  std::uint32_t leaf = locate(mid, path, &length);
+  std::uint32_t leaf = locate(mid);
   float reach = static_cast<float>(0.5 * std::max(std::fabs(b.x - a.x), std::fabs(b.y - a.y)) * 1.0001 + 1e-300);
   // From the leaf up: a node's reach is never below a descendant's (every update raises a whole
   // path from the root), so the first node already reaching that far ends the update.
-  for (int i = length - 1; i >= 0 && nodes_[path[i]].reach < reach; --i) nodes_[path[i]].reach = reach;
+  for (std::uint32_t x = leaf; x != kNone && nodes_[x].reach < reach; x = parent(x)) nodes_[x].reach = reach;
   Node& n = nodes_[leaf];
   segment_next_[id] = n.segment_head;
   segment_prev_[id] = kNone;

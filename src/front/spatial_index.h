@@ -86,8 +86,14 @@ class QuadIndex {
   void build_buckets(std::uint32_t node, Vec2 centre, double half, int depth, const std::vector<Vec2>& points,
                      std::vector<std::uint32_t>& ids, std::size_t begin, std::size_t end, int bucket, int max_depth);
   void set_root(BBox box);
-  // The leaf holding p, with the path of nodes from the root (for reach updates).
-  std::uint32_t locate(Vec2 p, std::uint32_t* path, int* path_length) const;
+  // The leaf holding p. The last leaf found is remembered with its bounds (the split lines of
+  // its ancestors that the descent compared p with), so a point in it is answered without a
+  // descent, with the same leaf: the insertions of a front step are close together.
+  std::uint32_t locate(Vec2 p);
+  // The parent of a node (kNone for the root): one per group of four children.
+  std::uint32_t parent(std::uint32_t node) const { return node == 0 ? kNone : parent_[(node - 1) / 4]; }
+  // Makes node's four children (at the end of nodes_).
+  std::uint32_t split(std::uint32_t node);
 
   // Calls leaf(node) for the leaves whose box (grown by its reach for segment queries) meets the
   // box, depth first, SW SE NW NE, within the deepest node that holds all of them. Iterative: an
@@ -139,6 +145,11 @@ class QuadIndex {
   }
 
   std::vector<Node> nodes_;
+  std::vector<std::uint32_t> parent_;  // by group of four children: nodes 1-4, 5-8, ...
+  struct Located {
+    std::uint32_t leaf = kNone;
+    Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};  // holds p when lo <= p < hi (none yet)
+  } located_;
   Vec2 root_centre_;
   double root_half_ = 1.0;
   std::size_t leaf_count_ = 0;
