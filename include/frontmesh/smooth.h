@@ -4,8 +4,9 @@
 // neighbours (Gauss-Seidel; on large meshes block by block, in an order of the blocks that lets
 // threads share a pass). A move is taken whole if no triangle of the vertex's star inverts
 // (exact orient2d) and the star's worst alpha does not drop; otherwise half of it is tried, then
-// a quarter, else the vertex stays. After each sweep Lawson's flips restore the Delaunay property
-// (edges without a twin, the boundary, never flip). Boundary vertices never move.
+// a quarter, else the vertex stays. After the sweeps, and after the ascent passes that follow
+// them, Lawson's flips restore the Delaunay property (edges without a twin, the boundary, never
+// flip), and after each worst-case pass around the vertices it moved. Boundary vertices never move.
 #pragma once
 
 #include <cstddef>
@@ -28,7 +29,7 @@ struct SmoothOptions {
   SmoothTarget target = SmoothTarget::centroid;
   const SizeField* size = nullptr;  // density for SmoothTarget::cvt (1 / rho^4); may be null
   int sweeps = 5;             // number of sweeps (0 = none)
-  bool delaunay_flips = true; // restore the Delaunay property after each sweep
+  bool delaunay_flips = true; // restore the Delaunay property (after the sweeps, the ascent, each worst-case pass)
   // Then, for vertices whose star's worst alpha is below the threshold, move to the position
   // that maximises it (compass search), for up to this many passes.
   int optimisation_passes = 8;
