@@ -35,6 +35,10 @@ struct SmoothOptions {
   int optimisation_passes = 8;
   // Gradient ascent of each star's mean alpha (after the sweeps, before the worst-case passes).
   int ascent_passes = 6;
+  // Gradient steps per visit of an ascent pass. One: the neighbours move between visits anyway,
+  // and four gave the same quality (alpha and beta to three digits on both shared cases, within
+  // 0.0003 at 1e5 and 1e6 triangles) at about twice the star evaluations.
+  int ascent_steps = 1;
   // An ascent move shorter than this x the vertex's shortest edge does not make its neighbours
   // active for the next pass.
   double settle_distance = 0.01;

@@ -151,6 +151,9 @@ struct Star {
 
   // The mean and the worst alpha with the vertex at p, and the mean's gradient; false if a
   // triangle would not be counter-clockwise.
+  // (Without the gradient, when the caller needs only the mean and the worst alpha: the same
+  // values, and `gradient` is left alone.)
+  template <bool kGradient = true>
   bool measure(Vec2 p, double& mean, double& worst_alpha, Vec2& gradient) const {
     alignas(16) double a2[kCapacity], sq[kCapacity], alpha[kCapacity], gx[kCapacity], gy[kCapacity];
     double unsure = 0.0;  // 1 once a triangle is not clearly counter-clockwise
@@ -159,10 +162,12 @@ struct Star {
       a2[i] = t.area2;
       sq[i] = t.squares;
       alpha[i] = kAlphaNorm * t.area2 / t.squares;
-      // d(a2)/dp = (b.y - c.y, c.x - b.x); d(sq)/dp = 2 (p - b) + 2 (p - c)
-      const double scale = kAlphaNorm / (t.squares * t.squares);
-      gx[i] = scale * (t.squares * rim_y[i] - (2.0 * t.area2) * (t.pbx + t.pcx));
-      gy[i] = scale * (t.squares * -rim_x[i] - (2.0 * t.area2) * (t.pby + t.pcy));
+      if constexpr (kGradient) {
+        // d(a2)/dp = (b.y - c.y, c.x - b.x); d(sq)/dp = 2 (p - b) + 2 (p - c)
+        const double scale = kAlphaNorm / (t.squares * t.squares);
+        gx[i] = scale * (t.squares * rim_y[i] - (2.0 * t.area2) * (t.pbx + t.pcx));
+        gy[i] = scale * (t.squares * -rim_x[i] - (2.0 * t.area2) * (t.pby + t.pcy));
+      }
       unsure = clearly_ccw(t) ? unsure : 1.0;  // this form the vectorizer takes (not a bool or int)
     }
     if (unsure != 0.0 && !all_ccw(p, a2, sq)) return false;
@@ -171,12 +176,14 @@ struct Star {
     for (int i = 0; i < size; ++i) {
       sum += alpha[i];
       w = std::min(w, alpha[i]);
-      g.x += gx[i];
-      g.y += gy[i];
+      if constexpr (kGradient) {
+        g.x += gx[i];
+        g.y += gy[i];
+      }
     }
     mean = sum / size;
     worst_alpha = w;
-    gradient = g / size;
+    if constexpr (kGradient) gradient = g / size;
     return true;
   }
 };
@@ -273,11 +280,14 @@ Vec2 ascend(const Star& star, Vec2 p, int iterations, double threshold) {
     if (!(gn * 0.2 * star.shortest > 1e-5)) break;
     double t = std::min(0.2 * star.shortest / gn, 0.75 * star.mean_square);
     bool improved = false;
+    // The last step's gradient is not used: its trials measure without it.
+    const bool last = it + 1 == iterations;
     for (int back = 0; back < 6; ++back, t *= 0.5) {
       Vec2 q = p + t * g;
       double fq, wq;
-      Vec2 gq;
-      if (star.measure(q, fq, wq, gq) && fq > f + 1e-12 && wq >= floor) {
+      Vec2 gq = g;
+      const bool valid = last ? star.measure<false>(q, fq, wq, gq) : star.measure(q, fq, wq, gq);
+      if (valid && fq > f + 1e-12 && wq >= floor) {
         p = q;
         f = fq;
         g = gq;
@@ -569,7 +579,7 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
     Tally t = passes.run(active, passes_done, [&](std::uint32_t v, Star& star, const SizeField*, Tally& out) {
       if (!star.gather(mesh, rings, v)) return;
       Vec2 p = mesh.point(v);
-      Vec2 q = ascend(star, p, 4, options.optimisation_threshold);
+      Vec2 q = ascend(star, p, options.ascent_steps, options.optimisation_threshold);
       if (!(q == p)) {
         mesh.move(v, q);
         // A move shorter than the settle distance changes the neighbours' optimum too little to
