@@ -553,15 +553,13 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
         Vec2 p = old + step * (target - old);
         double after = star.worst(p);
         if (after >= before && after > 0.0) {
-          mesh.move(v, p);
-          out.moved.push_back(v);
+          mesh.move(v, p);  // (not listed in out.moved: the flips after the sweeps test every edge)
           ++(step == 1.0 ? out.moves : out.reduced);
           return;
         }
       }
       ++out.skipped;
     });
-    moved.swap(t.moved);
     stats.moves += t.moves;
     stats.reduced += t.reduced;
     stats.skipped += t.skipped;
