@@ -569,7 +569,7 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   // The sweeps and then the ascent passes each move most vertices, by less and less: the flips
   // come once after each of the two phases, which keeps the quality of flipping after every
   // pass (alpha and beta the same to four digits on the shared cases and at 1e5 and 1e6
-  // triangles) and saves nine scans of every edge (docs/benchmarks.md).
+  // triangles) and saves ten of the twelve scans of every edge (docs/benchmarks.md).
   flip(true);
 
   all_interior();
