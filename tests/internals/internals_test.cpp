@@ -398,6 +398,51 @@ TEST(Smooth, RingsGiveTheSameMeshAsWalkingTheStars) {
   }
 }
 
+// A star of more triangles than the smoothing's capacity (64) gets no ring and is left where it
+// is, by the rings as by the walks: a centre in 100 triangles, inside a ring of 100 interior
+// vertices (small stars, with rings), inside a boundary ring. Without flips, which would take
+// most of the centre's thin triangles away; with them, rings and walks give the same mesh.
+TEST(Smooth, StarsBeyondTheCapacityStayPut) {
+  auto wheel = [] {
+    constexpr std::uint32_t n = 100;
+    std::vector<Vec2> points{{0.0, 0.0}};
+    for (std::uint32_t ring = 1; ring <= 2; ++ring) {
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const double angle = 6.283185307179586 * (i + 0.3 * (ring == 1) * (i % 3)) / n;
+        points.push_back({ring * std::cos(angle), ring * std::sin(angle)});
+      }
+    }
+    auto inner = [&](std::uint32_t i) { return 1 + i % n; };
+    auto outer = [&](std::uint32_t i) { return 1 + n + i % n; };
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      triangles.push_back({0, inner(i), inner(i + 1)});
+      triangles.push_back({inner(i), outer(i), outer(i + 1)});
+      triangles.push_back({inner(i), outer(i + 1), inner(i + 1)});
+    }
+    return HalfEdgeMesh(std::move(points), std::move(triangles));
+  };
+  for (bool rings : {true, false}) {
+    HalfEdgeMesh mesh = wheel();
+    const std::vector<Vec2> before = mesh.points();
+    SmoothOptions options;
+    options.star_rings = rings;
+    options.delaunay_flips = false;
+    SmoothStats stats = smooth(mesh, options);
+    mesh.check();
+    EXPECT_EQ(mesh.point(0), before[0]) << rings;  // the centre, in 100 triangles
+    EXPECT_GT(stats.moves, 0u) << rings;           // the inner ring moved
+    for (std::uint32_t v = 101; v < 201; ++v) EXPECT_EQ(mesh.point(v), before[v]);  // boundary
+  }
+  HalfEdgeMesh ringed = wheel(), walked = wheel();
+  SmoothOptions options;
+  EXPECT_GT(smooth(ringed, options).flips, 50u);
+  options.star_rings = false;
+  smooth(walked, options);
+  EXPECT_EQ(ringed.points(), walked.points());
+  EXPECT_EQ(ringed.triangles(), walked.triangles());
+}
+
 // for_chunks runs every chunk once and rethrows the error of the lowest chunk that failed.
 TEST(Parallel, EveryChunkOnceAndTheLowestErrorRethrown) {
   for (std::size_t workers : {1u, 2u, 5u}) {
