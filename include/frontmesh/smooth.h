@@ -36,8 +36,9 @@ struct SmoothOptions {
   // Gradient ascent of each star's mean alpha (after the sweeps, before the worst-case passes).
   int ascent_passes = 6;
   // Gradient steps per visit of an ascent pass. One: the neighbours move between visits anyway,
-  // and four gave the same quality (alpha and beta to three digits on both shared cases, within
-  // 0.0003 at 1e5 and 1e6 triangles) at about twice the star evaluations.
+  // and four gave the same quality (the means of alpha and beta within 0.0003, their minima
+  // within 0.002, on both shared cases and at 1e5 and 1e6 triangles) at about twice the star
+  // evaluations.
   int ascent_steps = 1;
   // An ascent move shorter than this x the vertex's shortest edge does not make its neighbours
   // active for the next pass.

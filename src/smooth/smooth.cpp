@@ -568,8 +568,9 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
   }
   // The sweeps and then the ascent passes each move most vertices, by less and less: the flips
   // come once after each of the two phases, which keeps the quality of flipping after every
-  // pass (alpha and beta the same to four digits on the shared cases and at 1e5 and 1e6
-  // triangles) and saves ten of the twelve scans of every edge (docs/benchmarks.md).
+  // pass (alpha min and mean the same to four digits on the shared cases and at 1e5 and 1e6
+  // triangles, beta within 0.003) and saves ten of the twelve scans of every edge
+  // (docs/benchmarks.md).
   flip(true);
 
   all_interior();
@@ -581,7 +582,7 @@ SmoothStats smooth(HalfEdgeMesh& mesh, const SmoothOptions& options) {
       if (!(q == p)) {
         mesh.move(v, q);
         // A move shorter than the settle distance changes the neighbours' optimum too little to
-        // revisit them (nor to test flips around it).
+        // revisit them.
         if (distance(p, q) > options.settle_distance * star.shortest) out.moved.push_back(v);
         ++out.ascended;
       }
