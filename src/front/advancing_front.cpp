@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.h"
 #include "front/front_state.h"
 #include "frontmesh/front.h"
 #include "frontmesh/predicates.h"
@@ -65,36 +66,62 @@ struct NearSegment {
   }
 };
 
+using Segments = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// The part of the plane a front may work in: the open box lo < (x, y) < hi (unbounded sides
+// are infinite). A step whose boxes leave it is left to a later front (the seams between the
+// pieces, see place_interior_points).
+struct Fence {
+  Vec2 lo{-INFINITY, -INFINITY}, hi{INFINITY, INFINITY};
+  bool holds(const BBox& box) const {
+    return (lo.x == -INFINITY || box.lo.x > lo.x) && (hi.x == INFINITY || box.hi.x < hi.x) &&
+           (lo.y == -INFINITY || box.lo.y > lo.y) && (hi.y == INFINITY || box.hi.y < hi.y);
+  }
+  // Half open, lo <= p < hi: every point of the plane is owned by one piece of a partition.
+  bool owns(Vec2 p) const { return p.x >= lo.x && p.x < hi.x && p.y >= lo.y && p.y < hi.y; }
+  bool meets(const BBox& box) const {
+    return !(box.hi.x < lo.x || box.lo.x > hi.x || box.hi.y < lo.y || box.lo.y > hi.y);
+  }
+};
+
 class Advancer {
  public:
-  Advancer(const std::vector<Vec2>& boundary, const std::vector<std::vector<std::uint32_t>>& loops,
-           const SizeField& size, const FrontOptions& options)
-      : points_(boundary),
+  // `points` are the front's points (new ones are appended); `segments` the front, a -> b with
+  // the unmeshed region on the left.
+  Advancer(const std::vector<Vec2>& points, const Segments& segments, const SizeField& size,
+           const FrontOptions& options, Fence fence)
+      : points_(points),
         size_(size),
         options_(options),
+        fence_(fence),
         // The index's leaves follow rho: its construction evaluates rho a few times per leaf
-        // and may be long for fine meshes, so it watches the time limit too.
-        index_(bounds(boundary),
+        // and may be long for fine meshes, so it watches the time limit too. Beyond the fence
+        // the front does not look: cells there are not split.
+        index_(bounds(points),
                [&size, monitor = options.monitor](Vec2 p) {
                  if (monitor) monitor->poll("the advancing front (spatial index)");
                  return size.at_or_nan(p);
                },
-               kLeafFactor),
+               kLeafFactor, QuadIndex::kDefaultDepth, fence_box(fence)),
         front_(points_, index_, options.strategy, options.seed) {
-    for (const std::vector<std::uint32_t>& loop : loops) {
-      for (std::size_t i = 0; i < loop.size(); ++i) front_.add(loop[i], loop[(i + 1) % loop.size()]);
-    }
+    for (auto [a, b] : segments) front_.add(a, b);
   }
 
   InteriorPoints run() {
-    std::size_t boundary_count = points_.size();
+    std::size_t first_new = points_.size();
     for (;;) {
       std::uint32_t s = front_.next();
       if (s == kNone) break;
       if (!front_.alive(s)) continue;
       if (options_.monitor) options_.monitor->poll("the advancing front (points placed)", stats_.points_added);
       ++stats_.steps;
-      if (advance(s)) continue;
+      Step step = advance(s);
+      if (step == Step::advanced) continue;
+      if (step == Step::beyond_fence) {
+        // It stays on the front, out of the queue, for the front that closes the seams.
+        ++stats_.left_to_seams;
+        continue;
+      }
       if (int attempts = front_.failed_attempt(s); attempts < options_.max_attempts) {
         ++stats_.deferred;
         front_.defer(s, 1.0 + 0.75 * attempts);
@@ -103,23 +130,40 @@ class Advancer {
       }
     }
     InteriorPoints result;
-    result.points.assign(points_.begin() + static_cast<std::ptrdiff_t>(boundary_count), points_.end());
+    result.points.assign(points_.begin() + static_cast<std::ptrdiff_t>(first_new), points_.end());
     result.stats = stats_;
     return result;
   }
 
+  // The live front segments (after run), in increasing id order.
+  Segments live_front() const {
+    Segments out;
+    for (std::uint32_t s : front_.live_segments()) out.emplace_back(front_.a(s), front_.b(s));
+    return out;
+  }
+
  private:
+  static BBox fence_box(const Fence& f) {
+    BBox b;
+    b.lo = f.lo;
+    b.hi = f.hi;
+    return b;
+  }
+
   static BBox bounds(const std::vector<Vec2>& points) {
     BBox b;
     for (Vec2 p : points) b.add(p);
     return b;
   }
 
+  enum class Step { advanced, failed, beyond_fence };
+
   // The triangle (a, b, q), counter-clockwise, lies in the unmeshed region next to front
   // segment s = a -> b: its new edges cross no front segment, it holds no active point, and its
   // new edges a -> q, q -> b are not already on the front in the same direction.
   bool triangle_fits(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint32_t q, Vec2 pq) const {
     Vec2 pa = points_[a], pb = points_[b];
+    blind_ = false;
     if (orientation(pa, pb, pq) != Sign::positive) return false;
     if (q != kNone && (front_.find(a, q) != kNone || front_.find(q, b) != kNone)) return false;
     BBox box;
@@ -156,7 +200,7 @@ class Advancer {
         if (segments_intersect(p0, p1, pu, pv)) ok = false;
       }
     });
-    if (!ok) return false;
+    if (!ok) return note_blind(), false;
     for_points_near(box, [&](const NearPoint& near) {
       std::uint32_t x = near.id;
       if (!ok || x == a || x == b || x == q) return;
@@ -166,22 +210,30 @@ class Advancer {
         ok = false;
       }
     });
-    return ok;
+    return ok && !note_blind();
   }
 
   // A new point at p keeps its distance from the front.
   bool clear_of_front(std::uint32_t s, Vec2 p, double d) const {
     double point_gap = options_.point_clearance * d, segment_gap = options_.segment_clearance * d;
+    blind_ = false;
     bool ok = true;
     for_points_near(box_around(p, point_gap), [&](const NearPoint& near) {
       if (ok && distance(near.p, p) < point_gap) ok = false;
     });
-    if (!ok) return false;
+    if (!ok) return note_blind(), false;
     for_segments_near(box_around(p, segment_gap), [&](const NearSegment& near) {
       if (!ok || near.id == s) return;
       if (point_segment_distance(p, near.pu, near.pv) < segment_gap) ok = false;
     });
-    return ok;
+    return ok && !note_blind();
+  }
+
+  // Whether the test just made asked about a box beyond the fence (then it answers no: what lies
+  // there may have changed in another strip), remembered for the step.
+  bool note_blind() const {
+    step_blind_ = step_blind_ || blind_;
+    return blind_;
   }
 
   // The active points and live segments near the step's ideal point, from the index.
@@ -216,6 +268,10 @@ class Advancer {
       }
       return;
     }
+    if (!fence_.holds(box)) {
+      blind_ = true;
+      return;
+    }
     index_.for_points(box, [&](std::uint32_t x) { f(NearPoint{x, points_[x]}); });
   }
 
@@ -228,14 +284,24 @@ class Advancer {
       }
       return;
     }
+    if (!fence_.holds(box)) {
+      blind_ = true;
+      return;
+    }
     index_.for_segments(box, [&](std::uint32_t t) {
       if (front_.alive(t)) f(near_segment(t));
     });
   }
 
-  // Takes segment s: places a point over it or closes it with a front point. False when neither
-  // is possible now.
-  bool advance(std::uint32_t s) {
+  // Takes segment s: places a point over it or closes it with a front point. Failed when neither
+  // is possible now; beyond_fence when the step would look beyond the fence.
+  Step advance(std::uint32_t s) {
+    step_blind_ = false;
+    Step step = try_advance(s);
+    return step == Step::failed && step_blind_ ? Step::beyond_fence : step;
+  }
+
+  Step try_advance(std::uint32_t s) {
     std::uint32_t a = front_.a(s), b = front_.b(s);
     Vec2 pa = points_[a], pb = points_[b];
     Vec2 ab = pb - pa;
@@ -268,7 +334,9 @@ class Advancer {
 
     // Front points near the ideal point, on the left of a -> b, by distance to it.
     double radius = 1.25 * std::max(d, length);
-    gather_near(box_around(p, radius));
+    BBox near_box = box_around(p, radius);
+    if (!fence_.holds(near_box)) return Step::beyond_fence;
+    gather_near(near_box);
     candidates_.clear();
     for (const NearPoint& near : near_points_) {
       if (near.id == a || near.id == b) continue;
@@ -302,20 +370,20 @@ class Advancer {
       double dq = std::max(std::hypot(h, 0.5 * length), length * 0.5);
       if (clear_of_front(s, q, dq) && triangle_fits(s, a, b, kNone, q)) return place(s, a, b, q, false);
     }
-    return false;
+    return Step::failed;
   }
 
-  bool close_with(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint32_t x) {
+  Step close_with(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint32_t x) {
     ++stats_.closed_with_existing;
     front_.remove(s);
     front_.add_or_cancel(a, x);
     front_.add_or_cancel(x, b);
-    return true;
+    return Step::advanced;
   }
 
   // size_known: the size at p was evaluated without error already (SizeField::at_or_nan gave a
   // number there, so operator() would give the same and not throw).
-  bool place(std::uint32_t s, std::uint32_t a, std::uint32_t b, Vec2 p, bool size_known) {
+  Step place(std::uint32_t s, std::uint32_t a, std::uint32_t b, Vec2 p, bool size_known) {
     if (!size_known) (void)size_(p);  // inside the domain the size must be valid: this throws otherwise
     std::uint32_t x = static_cast<std::uint32_t>(points_.size());
     points_.push_back(p);
@@ -324,12 +392,14 @@ class Advancer {
     front_.remove(s);
     front_.add_or_cancel(a, x);
     front_.add_or_cancel(x, b);
-    return true;
+    return Step::advanced;
   }
 
   std::vector<Vec2> points_;
   const SizeField& size_;
   FrontOptions options_;
+  Fence fence_;
+  mutable bool blind_ = false, step_blind_ = false;
   QuadIndex index_;
   FrontState front_;
   FrontStats stats_;
@@ -341,11 +411,192 @@ class Advancer {
 
 }  // namespace
 
+namespace {
+
+void add_stats(FrontStats& sum, const FrontStats& part) {
+  sum.steps += part.steps;
+  sum.points_added += part.points_added;
+  sum.closed_with_existing += part.closed_with_existing;
+  sum.deferred += part.deferred;
+  sum.set_aside += part.set_aside;
+  sum.left_to_seams += part.left_to_seams;
+}
+
+// The pieces of stage 2: boxes that partition the plane (the outer ones unbounded), of about
+// equal predicted triangle counts, or one piece. The count, the integral of
+// dA / (sqrt(3)/4 rho^2), is estimated on a grid of rows: each row's inside intervals come from
+// its crossings with the boundary (even-odd), and rho is sampled at the centres of the grid's
+// cells inside them. The domain's box is cut in two at the grid line that halves the count,
+// across its longer side, then each half again: the pieces stay compact, so their sides are
+// long against the local rho. Only the balance of the work depends on this estimate, never
+// whether the points are right.
+std::vector<Fence> pieces_of(const std::vector<Vec2>& points, const Segments& segments, const SizeField& size,
+                             double strip_triangles) {
+  std::vector<Fence> one(1);
+  if (!(strip_triangles > 0.0) || segments.empty()) return one;
+  BBox box;
+  for (Vec2 p : points) box.add(p);
+  if (!(box.width() > 0.0 && box.height() > 0.0)) return one;
+  // counts[r * n + c]: the predicted triangles in grid cell (row r, column c) of n x n.
+  auto grid_counts = [&](int n) {
+    std::vector<double> counts(static_cast<std::size_t>(n) * n, 0.0);
+    double dx = box.width() / n, dy = box.height() / n;
+    double per_area = 4.0 / std::sqrt(3.0);
+    std::vector<double> crossings;
+    for (int r = 0; r < n; ++r) {
+      double y = box.lo.y + (r + 0.5) * dy;
+      crossings.clear();
+      for (auto [a, b] : segments) {
+        Vec2 pa = points[a], pb = points[b];
+        if ((pa.y > y) != (pb.y > y)) crossings.push_back(pa.x + (y - pa.y) * (pb.x - pa.x) / (pb.y - pa.y));
+      }
+      std::sort(crossings.begin(), crossings.end());
+      for (std::size_t i = 0; i + 1 < crossings.size(); i += 2) {
+        int first = std::max(0, static_cast<int>(std::ceil((crossings[i] - box.lo.x) / dx - 0.5)));
+        int last = std::min(n - 1, static_cast<int>(std::floor((crossings[i + 1] - box.lo.x) / dx - 0.5)));
+        for (int c = first; c <= last; ++c) {
+          double h = size.at_or_nan({box.lo.x + (c + 0.5) * dx, y});
+          if (h > 0.0 && std::isfinite(h)) counts[static_cast<std::size_t>(r) * n + c] += per_area * dx * dy / (h * h);
+        }
+      }
+    }
+    return counts;
+  };
+  auto sum_of = [](const std::vector<double>& counts) {
+    double sum = 0.0;
+    for (double c : counts) sum += c;
+    return sum;
+  };
+  // A coarse grid first: most domains are far below two pieces, and then cost almost nothing.
+  if (sum_of(grid_counts(16)) < 1.5 * strip_triangles) return one;
+  const int n = 256;
+  std::vector<double> counts = grid_counts(n);
+  double sum = sum_of(counts);
+  // A power of two, so that the pieces share 2, 4, 8 or 16 cores evenly.
+  int pieces = 1;
+  while (pieces * 2 <= kMaxStrips && pieces * 2 * strip_triangles <= sum) pieces *= 2;
+  if (pieces == 1) return one;
+
+  struct Cells {
+    int r0, r1, c0, c1;  // grid rows [r0, r1), columns [c0, c1)
+    Fence fence;
+  };
+  std::vector<Cells> parts{{0, n, 0, n, Fence{}}};
+  const double dx = box.width() / n, dy = box.height() / n;
+  while (static_cast<int>(parts.size()) < pieces) {
+    std::vector<Cells> halves;
+    for (const Cells& p : parts) {
+      bool across_x = (p.c1 - p.c0) * dx >= (p.r1 - p.r0) * dy;  // cut the longer side
+      int lo = across_x ? p.c0 : p.r0, hi = across_x ? p.c1 : p.r1;
+      std::vector<double> line(static_cast<std::size_t>(hi - lo), 0.0);
+      double total = 0.0;
+      for (int r = p.r0; r < p.r1; ++r) {
+        for (int c = p.c0; c < p.c1; ++c) {
+          double v = counts[static_cast<std::size_t>(r) * n + c];
+          line[static_cast<std::size_t>((across_x ? c : r) - lo)] += v;
+          total += v;
+        }
+      }
+      int cut = lo + 1;  // the grid line where the count below first reaches half
+      double below = 0.0;
+      for (int k = lo; k + 1 < hi; ++k) {
+        below += line[static_cast<std::size_t>(k - lo)];
+        cut = k + 1;
+        if (below >= 0.5 * total) break;
+      }
+      Cells first = p, second = p;
+      if (hi - lo < 2) {  // one grid line thick: left whole
+        halves.push_back(p);
+        continue;
+      }
+      if (across_x) {
+        first.c1 = second.c0 = cut;
+        first.fence.hi.x = second.fence.lo.x = box.lo.x + cut * dx;
+      } else {
+        first.r1 = second.r0 = cut;
+        first.fence.hi.y = second.fence.lo.y = box.lo.y + cut * dy;
+      }
+      halves.push_back(first);
+      halves.push_back(second);
+    }
+    bool cut_any = halves.size() > parts.size();
+    parts = std::move(halves);
+    if (!cut_any) break;
+  }
+  std::vector<Fence> fences;
+  for (const Cells& p : parts) fences.push_back(p.fence);
+  return fences;
+}
+
+}  // namespace
+
 InteriorPoints place_interior_points(const std::vector<Vec2>& points,
                                      const std::vector<std::vector<std::uint32_t>>& loops,
                                      const SizeField& size, const FrontOptions& options) {
-  Advancer advancer(points, loops, size, options);
-  return advancer.run();
+  Segments segments;
+  for (const std::vector<std::uint32_t>& loop : loops) {
+    for (std::size_t i = 0; i < loop.size(); ++i) segments.emplace_back(loop[i], loop[(i + 1) % loop.size()]);
+  }
+  std::vector<Fence> fences = pieces_of(points, segments, size, options.strip_triangles);
+  if (fences.size() == 1) return Advancer(points, segments, size, options, Fence{}).run();
+
+  // The pieces' fronts, each from the boundary segments that meet its box, each advancing only
+  // the segments whose steps stay inside it: what lies beyond is never looked at (a segment
+  // that does not meet the box never is), so the pieces are independent (a worker thread each,
+  // with its own copy of the size field and the monitor).
+  const std::size_t pieces = fences.size();
+  struct Piece {
+    InteriorPoints interior;
+    Segments front;
+  };
+  std::vector<Piece> parts(pieces);
+  const std::size_t workers = detail::worker_count(options.threads, pieces);
+  std::vector<SizeField> sizes(workers - 1, size);
+  std::vector<RunMonitor> monitors;
+  for (std::size_t w = 1; w < workers; ++w) {
+    monitors.push_back(options.monitor ? options.monitor->without_progress() : RunMonitor{});
+  }
+  detail::for_chunks(pieces, workers, [&](std::size_t k, std::size_t worker) {
+    Segments near;
+    for (auto [a, b] : segments) {
+      BBox s;
+      s.add(points[a]);
+      s.add(points[b]);
+      if (fences[k].meets(s)) near.emplace_back(a, b);
+    }
+    FrontOptions piece_options = options;
+    if (worker > 0) piece_options.monitor = &monitors[worker - 1];
+    Advancer advancer(points, near, worker == 0 ? size : sizes[worker - 1], piece_options, fences[k]);
+    parts[k].interior = advancer.run();
+    parts[k].front = advancer.live_front();
+  });
+
+  // One front of what is left: a segment made in a piece lies inside it, and a boundary segment
+  // one piece advanced lies inside that piece, so each piece's front is the true front where the
+  // segments' midpoints lie in the piece; a boundary segment no piece advanced is on the front of
+  // every piece it meets and taken once, by its midpoint.
+  std::vector<Vec2> all = points;
+  Segments seams;
+  InteriorPoints result;
+  for (std::size_t k = 0; k < pieces; ++k) {
+    const std::uint32_t first_new = static_cast<std::uint32_t>(points.size());
+    const std::uint32_t offset = static_cast<std::uint32_t>(all.size());
+    auto global = [&](std::uint32_t id) { return id < first_new ? id : id - first_new + offset; };
+    for (auto [a, b] : parts[k].front) {
+      Vec2 pa = a < first_new ? points[a] : parts[k].interior.points[a - first_new];
+      Vec2 pb = b < first_new ? points[b] : parts[k].interior.points[b - first_new];
+      if (fences[k].owns(0.5 * (pa + pb))) seams.emplace_back(global(a), global(b));
+    }
+    all.insert(all.end(), parts[k].interior.points.begin(), parts[k].interior.points.end());
+    add_stats(result.stats, parts[k].interior.stats);
+    parts[k].interior.points = {};
+  }
+  InteriorPoints seam = Advancer(all, seams, size, options, Fence{}).run();
+  add_stats(result.stats, seam.stats);
+  result.stats.strips = static_cast<int>(pieces);
+  result.points.assign(all.begin() + static_cast<std::ptrdiff_t>(points.size()), all.end());
+  result.points.insert(result.points.end(), seam.points.begin(), seam.points.end());
+  return result;
 }
 
 }  // namespace frontmesh

@@ -32,11 +32,12 @@ void QuadIndex::set_root(BBox box) {
   nodes_.emplace_back();
 }
 
-QuadIndex::QuadIndex(BBox box, const std::function<double(Vec2)>& size, double cell_factor, int max_depth) {
+QuadIndex::QuadIndex(BBox box, const std::function<double(Vec2)>& size, double cell_factor, int max_depth,
+                     BBox interest) {
   set_root(box);
   Samples unknown;
   for (auto& row : unknown) row.fill(-INFINITY);
-  build(0, root_centre_, root_half_, 0, size, cell_factor, std::min(max_depth, kMaxDepth), unknown);
+  build(0, root_centre_, root_half_, 0, size, cell_factor, std::min(max_depth, kMaxDepth), interest, unknown);
 }
 
 QuadIndex::QuadIndex(BBox box, const std::vector<Vec2>& points, int bucket, int max_depth) {
@@ -78,7 +79,13 @@ void QuadIndex::build_buckets(std::uint32_t node, Vec2 centre, double half, int 
 }
 
 void QuadIndex::build(std::uint32_t node, Vec2 centre, double half, int depth, const std::function<double(Vec2)>& size,
-                      double cell_factor, int max_depth, Samples samples) {
+                      double cell_factor, int max_depth, const BBox& interest, Samples samples) {
+  depth_ = std::max(depth_, depth);
+  if (centre.x + half < interest.lo.x || centre.x - half > interest.hi.x || centre.y + half < interest.lo.y ||
+      centre.y - half > interest.hi.y) {
+    ++leaf_count_;
+    return;
+  }
   // samples[i + 1][j + 1] is the size at centre + (i, j) half for i, j in {-1, 0, 1}, or -inf
   // where it is not known yet. A parent passes each child the four it has (the corner on the
   // parent's corner, the two on the parent's edge midpoints, the one on its centre), so a cell
@@ -111,7 +118,7 @@ void QuadIndex::build(std::uint32_t node, Vec2 centre, double half, int depth, c
       }
     }
     build(first + static_cast<std::uint32_t>(k), {centre.x + ex * q, centre.y + ey * q}, q, depth + 1, size,
-          cell_factor, max_depth, child);
+          cell_factor, max_depth, interest, child);
   }
 }
 

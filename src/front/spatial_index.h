@@ -27,9 +27,18 @@ namespace frontmesh {
 class QuadIndex {
  public:
   static constexpr int kMaxDepth = 40;  // deeper requests are cut to this
+  static constexpr int kDefaultDepth = 22;
   // size(p) may return NaN or a non-positive value where the size is undefined (outside the
-  // domain): such samples are ignored.
-  QuadIndex(BBox box, const std::function<double(Vec2)>& size, double cell_factor = 2.0, int max_depth = 22);
+  // domain): such samples are ignored. Cells that do not meet `interest` are not split (the
+  // queries look only inside it; items outside are kept all the same).
+  QuadIndex(BBox box, const std::function<double(Vec2)>& size, double cell_factor = 2.0,
+            int max_depth = kDefaultDepth, BBox interest = everywhere());
+  static BBox everywhere() {
+    BBox b;
+    b.lo = {-INFINITY, -INFINITY};
+    b.hi = {INFINITY, INFINITY};
+    return b;
+  }
   // Leaves holding at most `bucket` of the given points (stage 3, where the points are known).
   QuadIndex(BBox box, const std::vector<Vec2>& points, int bucket = 6, int max_depth = 24);
 
@@ -82,7 +91,7 @@ class QuadIndex {
   // The sizes at a cell's centre, corners and edge midpoints; -inf: not evaluated yet.
   using Samples = std::array<std::array<double, 3>, 3>;
   void build(std::uint32_t node, Vec2 centre, double half, int depth, const std::function<double(Vec2)>& size,
-             double cell_factor, int max_depth, Samples samples);
+             double cell_factor, int max_depth, const BBox& interest, Samples samples);
   void build_buckets(std::uint32_t node, Vec2 centre, double half, int depth, const std::vector<Vec2>& points,
                      std::vector<std::uint32_t>& ids, std::size_t begin, std::size_t end, int bucket, int max_depth);
   void set_root(BBox box);

@@ -155,11 +155,12 @@ TEST(CliProgress, OnlyOnATerminalAndOnlyForLongRuns) {
   // the summary; -q: nothing.
   if (!fs::exists("/usr/bin/script")) GTEST_SKIP() << "util-linux script is not installed";
   std::string command = testing::cli_path() + " " + testing::shared_case("naca0012_f5.geo") +
-                        " --size-factor 0.08 -o " + dir + "/b.msh";
+                        " --size-factor 0.06 -o " + dir + "/b.msh";
   auto tty = testing::run("/usr/bin/script", {"-qec", command, "/dev/null"});
   ASSERT_EQ(tty.exit_code, 0) << tty.out << tty.err;
-  // (The run takes a few seconds under the sanitizers; which stages last past the first second
-  // depends on the machine, so any stage's line will do.)
+  // (About 270,000 triangles, a few seconds under the sanitizers: progress shows only after the
+  // first second, and 0.08 (150,000 triangles) sometimes finished before it. Which stages last
+  // past that second depends on the machine, so any stage's line will do.)
   EXPECT_NE(tty.out.find("\033[Kfrontmesh: "), std::string::npos) << tty.out;
   EXPECT_NE(tty.out.find("tri="), std::string::npos) << tty.out;
   auto quiet = testing::run("/usr/bin/script", {"-qec", command + " -q", "/dev/null"});

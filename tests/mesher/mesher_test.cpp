@@ -393,3 +393,108 @@ TEST(QualitySummary, AnglesAreTheExtremesOfEveryTriangle) {
 
 }  // namespace
 }  // namespace frontmesh
+
+namespace frontmesh {
+namespace {
+
+struct StageTwo {
+  std::vector<Vec2> points;  // boundary then interior
+  InteriorPoints interior;
+  SizeField size;
+};
+
+StageTwo stage_two(const Model& model, FrontOptions options) {
+  SizeField size = SizeField::from_model(model);
+  BoundaryMesh boundary = discretize_boundary(model, size);
+  SurfaceBoundary sb = surface_boundary(model, boundary, model.surfaces().front().id);
+  StageTwo r{boundary.nodes, place_interior_points(boundary.nodes, sb.loops, size, options), size};
+  r.points.insert(r.points.end(), r.interior.points.begin(), r.interior.points.end());
+  return r;
+}
+
+// The smallest distance between two points, relative to rho at their midpoint.
+double closest_relative(const StageTwo& s) {
+  double closest = INFINITY;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.points.size(); ++j) {
+      Vec2 p = s.points[i], q = s.points[j];
+      if (std::fabs(p.x - q.x) > 0.2 || std::fabs(p.y - q.y) > 0.2) continue;  // rho <= 0.2 here
+      closest = std::min(closest, distance(p, q) / s.size(0.5 * (p + q)));
+    }
+  }
+  return closest;
+}
+
+// Stage 2 in strips: the strips' fronts and the seams' give the same points on any number of
+// threads, the seams are closed (no segment given up) and no point comes closer to another across
+// a seam than the fronts allow anywhere else.
+TEST(FrontStrips, SamePointsWhateverTheThreadsAndClosedSeams) {
+  Model model = read_geo_file(testing::shared_case("naca0012_f5.geo")).model;
+  FrontOptions one;
+  one.strip_triangles = 0;
+  StageTwo single = stage_two(model, one);
+  EXPECT_EQ(single.interior.stats.strips, 1);
+  EXPECT_EQ(single.interior.stats.left_to_seams, 0u);
+  FrontOptions strips;
+  strips.strip_triangles = 200;  // the case has about 930 triangles: four strips
+  strips.threads = 1;
+  StageTwo reference = stage_two(model, strips);
+  EXPECT_EQ(reference.interior.stats.strips, 4);
+  EXPECT_GT(reference.interior.stats.left_to_seams, 0u);
+  EXPECT_EQ(reference.interior.stats.set_aside, 0u);
+  // About as many points as one front places.
+  EXPECT_NEAR(static_cast<double>(reference.interior.points.size()), static_cast<double>(single.interior.points.size()),
+              0.05 * static_cast<double>(single.interior.points.size()));
+  EXPECT_GE(closest_relative(reference), 0.6 * closest_relative(single));
+  for (int threads : {2, 3, 0}) {
+    strips.threads = threads;
+    StageTwo again = stage_two(model, strips);
+    EXPECT_EQ(again.interior.points, reference.interior.points) << threads << " threads";
+  }
+}
+
+// Below twice strip_triangles there is one front: the same mesh as with strips switched off.
+TEST(FrontStrips, SmallDomainsKeepOneFront) {
+  Model model = read_geo_file(testing::shared_case("naca0012_f5.geo")).model;
+  Options off;
+  off.strip_triangles = 0;
+  MeshResult r = mesh(model);
+  EXPECT_EQ(r.stats.front_strips, 1);
+  EXPECT_EQ(msh_text(r.mesh), msh_text(mesh(model, off).mesh));
+}
+
+// The strips' meshes are valid, as good as one front's, and the same bytes on any number of
+// threads; also where the strips are narrower than the elements (everything is left to the seams).
+TEST(FrontStrips, ValidMeshesAsGoodAsOneFront) {
+  struct Case {
+    std::string name;
+    Model model;
+    double strip_triangles;
+  };
+  std::vector<Case> cases = {{"naca0012_f5", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 200},
+                             {"naca0012_f6", read_geo_file(testing::shared_case("naca0012_f6.geo")).model, 300},
+                             {"square, strips narrower than the elements", model_of(kSquare), 10}};
+  for (const Case& c : cases) {
+    Options one;
+    one.strip_triangles = 0;
+    QualitySummary single = measure_quality(mesh(c.model, one).mesh, nullptr);
+    Options options;
+    options.strip_triangles = c.strip_triangles;
+    options.threads = 1;
+    MeshResult r = mesh(c.model, options);
+    EXPECT_GE(r.stats.front_strips, 4) << c.name;
+    EXPECT_EQ(check_mesh(r.mesh, c.model), "") << c.name;
+    QualitySummary q = measure_quality(r.mesh, &r.size);
+    EXPECT_GE(q.alpha_min, 0.80) << c.name;
+    EXPECT_GE(q.alpha_mean, single.alpha_mean - 0.005) << c.name;
+    EXPECT_GE(q.conformity_in_range, 0.97) << c.name;
+    std::string expected = msh_text(r.mesh);
+    for (int threads : {2, 0}) {
+      options.threads = threads;
+      EXPECT_EQ(msh_text(mesh(c.model, options).mesh), expected) << c.name << ", " << threads << " threads";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace frontmesh

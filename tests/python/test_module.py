@@ -737,3 +737,18 @@ def test_threads_gradation_and_size_from_keywords(tmp_path):
     assert 3.0 < len(fine.triangles) / len(coarse.triangles) < 5.0
     with pytest.raises(frontmesh.InputError):
         frontmesh.mesh(three, size_from=tmp_path / "missing.msh")
+
+
+def test_strip_triangles_keyword():
+    naca = naca_path()
+    # About 930 triangles: pieces of at least 200 make four; the same mesh on one and two threads.
+    one = frontmesh.mesh(naca, strip_triangles=200, threads=1)
+    two = frontmesh.mesh(naca, strip_triangles=200, threads=2)
+    assert np.array_equal(one.points, two.points) and np.array_equal(one.triangles, two.triangles)
+    single = frontmesh.mesh(naca, strip_triangles=0)
+    assert not np.array_equal(one.points, single.points)
+    assert one.quality()[0].min() > 0.8
+    # Below twice the default (200,000) the default is one front.
+    assert np.array_equal(frontmesh.mesh(naca).points, single.points)
+    with pytest.raises(frontmesh.UsageError, match="strip_triangles"):
+        frontmesh.mesh(naca, strip_triangles=-1)
