@@ -171,8 +171,8 @@ int main(int argc, char** argv) {
                  "limit the size's growth: |grad h| <= G (0 = off; default chosen by measurement)");
   app.add_option("--threads", cli.options.threads, "threads: surfaces in parallel, and smoothing and quality inside (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--strip-triangles", cli.options.strip_triangles,
-                 "stage 2 in vertical strips of about this many predicted triangles, on threads, then the seams "
+  app.add_option("--piece-triangles", cli.options.piece_triangles,
+                 "stage 2 in pieces of at least this many predicted triangles, on threads, then the seams "
                  "(0 = one front; default 200000)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-elements", cli.options.max_elements,

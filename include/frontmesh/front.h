@@ -46,12 +46,12 @@ struct FrontOptions {
   double min_ratio = 0.62;           // ... and d >= min_ratio x |AB| (so the triangle exists)
   double size_sample_height = 0.5;   // rho is taken at this fraction of the new triangle's height
   int max_attempts = 4;              // a segment failing this many times is set aside
-  // Strips: a domain predicted to need at least twice this many triangles is cut by vertical
-  // lines into strips of at least this many each, as many as the largest power of two that
-  // allows (at most kMaxStrips), of equal predicted counts. Their fronts advance independently,
-  // on up to `threads` threads; one front then closes the seams between them. The points depend
-  // on the strips, never on the threads. 0: one front (the paper's method).
-  double strip_triangles = 200e3;
+  // Pieces: a domain predicted to need at least twice this many triangles is cut into boxes of
+  // at least this many each, as many as the largest power of two that allows (at most
+  // kMaxPieces), of equal predicted counts. Their fronts advance independently, on up to
+  // `threads` threads; one front then closes the seams between them. The points depend on the
+  // pieces, never on the threads. 0: one front (the paper's method).
+  double piece_triangles = 200e3;
   int threads = 1;                   // 0 = all cores
   const RunMonitor* monitor = nullptr;  // polled in the loop (--time-limit)
 };
@@ -62,11 +62,11 @@ struct FrontStats {
   std::size_t closed_with_existing = 0;
   std::size_t deferred = 0;
   std::size_t set_aside = 0;      // segments given up
-  std::size_t left_to_seams = 0;  // steps of a strip's front that would have looked beyond it
-  int strips = 1;                 // the fronts before the seams' (1: one front)
+  std::size_t left_to_seams = 0;  // steps of a piece's front that would have looked beyond it
+  int pieces = 1;                 // the fronts before the seams' (1: one front)
 };
 
-inline constexpr int kMaxStrips = 16;
+inline constexpr int kMaxPieces = 16;
 
 struct InteriorPoints {
   std::vector<Vec2> points;  // the new points only

@@ -39,10 +39,10 @@ struct Options {
   std::optional<std::string> size_from;        // --size-from FILE.msh: background mesh size, min'ed in
   std::optional<double> gradation;     // --gradation G: |grad h| <= G (0 = off; none: kDefaultGradation)
   int threads = 0;                     // --threads N: surfaces meshed in parallel (0 = all cores)
-  // --strip-triangles T: stage (2) in vertical strips of at least T predicted triangles each
+  // --piece-triangles T: stage (2) in pieces of at least T predicted triangles each
   // (from 2 T up), advanced independently (on threads) before one front closes the seams; 0 =
-  // one front. The mesh depends on T, never on the threads. See FrontOptions::strip_triangles.
-  double strip_triangles = 200e3;
+  // one front. The mesh depends on T, never on the threads. See FrontOptions::piece_triangles.
+  double piece_triangles = 200e3;
   double max_elements = 200e6;         // --max-elements: refuse meshes predicted to be larger
   // Refuse, before meshing, a mesh whose predicted peak memory (predicted triangles times
   // kBytesPerTriangle) exceeds this many GiB; 0 = the memory available on the machine now
@@ -62,7 +62,7 @@ struct MeshStats {
   double predicted_triangles = 0;  // integral of dA / (sqrt(3)/4 rho^2)
   std::size_t boundary_nodes = 0, interior_points = 0;
   int smoothing_sweeps = 0;
-  int front_strips = 1;  // stage (2)'s strips in the surface with the most (1: one front)
+  int front_pieces = 1;  // stage (2)'s pieces in the surface with the most (1: one front)
 };
 
 struct MeshResult {

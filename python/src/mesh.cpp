@@ -114,7 +114,7 @@ struct Keywords {
   py::object size_from;
   py::object gradation;
   int threads;
-  double strip_triangles;
+  double piece_triangles;
 };
 
 Options make_options(const Keywords& k) {
@@ -162,11 +162,11 @@ Options make_options(const Keywords& k) {
   }
   if (k.threads < 0) throw UsageError(fmt::format("threads must be >= 0 (0 = all cores), got {}", k.threads));
   o.threads = k.threads;
-  if (!(k.strip_triangles >= 0.0) || !std::isfinite(k.strip_triangles)) {
-    throw UsageError(fmt::format("strip_triangles must be a finite number >= 0 (0 = one front), got {}",
-                                 k.strip_triangles));
+  if (!(k.piece_triangles >= 0.0) || !std::isfinite(k.piece_triangles)) {
+    throw UsageError(fmt::format("piece_triangles must be a finite number >= 0 (0 = one front), got {}",
+                                 k.piece_triangles));
   }
-  o.strip_triangles = k.strip_triangles;
+  o.piece_triangles = k.piece_triangles;
   return o;
 }
 
@@ -289,7 +289,7 @@ py::dict summary_dict(const QualitySummary& q) {
 const char* const kMeshDoc =
     R"doc(frontmesh.mesh(source, *, strategy="heap", smooth=None, size_factor=1.0, size=None, seed=1,
                triangulator="incremental", boundary_only=False, max_elements=2e8, time_limit=None,
-               size_from=None, gradation=None, threads=0, strip_triangles=200000) -> Mesh
+               size_from=None, gradation=None, threads=0, piece_triangles=200000) -> Mesh
 
 Meshes a model with the heap-driven advancing front (the command line's pipeline).
 
@@ -339,11 +339,11 @@ gradation : float or None
 threads : int
     Worker threads (0 = all cores): the surfaces of a multi-surface model, the pieces of stage 2,
     the smoothing and the quality; the mesh is the same whatever the number.
-strip_triangles : float
+piece_triangles : float
     A surface predicted to need at least twice this many triangles has its interior points placed
     in pieces of at least this many (boxes of equal predicted counts, a power of two of them, at
     most 16), whose fronts advance independently on the threads before one front closes the
-    seams between them (--strip-triangles). 0: one front, the paper's method. The mesh depends
+    seams between them (--piece-triangles). 0: one front, the paper's method. The mesh depends
     on this value, never on the threads.
 
 Returns
@@ -375,7 +375,7 @@ Example
 const char* const kMeshModelDoc =
     R"doc(frontmesh.mesh_model(model, *, strategy="heap", smooth=None, size_factor=1.0, size=None, seed=1,
                      triangulator="incremental", boundary_only=False, max_elements=2e8, time_limit=None,
-               size_from=None, gradation=None, threads=0, strip_triangles=200000) -> Mesh
+               size_from=None, gradation=None, threads=0, piece_triangles=200000) -> Mesh
 
 Meshes a Model built with frontmesh.Model (or read with Model.from_geo). The keywords are those
 of frontmesh.mesh (see help(frontmesh.mesh)); the model is copied first, so it may be changed
@@ -685,11 +685,11 @@ input hash, version) as a str; also written to `path` when given (atomically).)d
       [](py::object source, std::string strategy, py::object smooth, double size_factor,
          py::object size, std::uint64_t seed, std::string triangulator, bool boundary_only,
          double max_elements, py::object time_limit, py::object size_from, py::object gradation,
-         int threads, double strip_triangles) {
+         int threads, double piece_triangles) {
         Keywords k{std::move(strategy),   std::move(smooth),    size_factor,         std::move(size),
                    seed,                  std::move(triangulator), boundary_only,    max_elements,
                    std::move(time_limit), std::move(size_from), std::move(gradation), threads,
-                   strip_triangles};
+                   piece_triangles};
         if (py::isinstance<PyModel>(source)) return run(source.cast<PyModel>(), k);
         py::object path = py::module_::import("os").attr("fspath")(source);
         return run(read_model_file(path.cast<std::string>()), k);
@@ -698,24 +698,24 @@ input hash, version) as a str; also written to `path` when given (atomically).)d
       "size_factor"_a = 1.0, "size"_a = py::none(), "seed"_a = 1, "triangulator"_a = "incremental",
       "boundary_only"_a = false, "max_elements"_a = 200e6, "time_limit"_a = py::none(),
       "size_from"_a = py::none(), "gradation"_a = py::none(), "threads"_a = 0,
-      "strip_triangles"_a = 200e3, kMeshDoc);
+      "piece_triangles"_a = 200e3, kMeshDoc);
   m.def(
       "mesh_model",
       [](const PyModel& model, std::string strategy, py::object smooth, double size_factor,
          py::object size, std::uint64_t seed, std::string triangulator, bool boundary_only,
          double max_elements, py::object time_limit, py::object size_from, py::object gradation,
-         int threads, double strip_triangles) {
+         int threads, double piece_triangles) {
         Keywords k{std::move(strategy),   std::move(smooth),    size_factor,         std::move(size),
                    seed,                  std::move(triangulator), boundary_only,    max_elements,
                    std::move(time_limit), std::move(size_from), std::move(gradation), threads,
-                   strip_triangles};
+                   piece_triangles};
         return run(model, k);
       },
       "model"_a, py::kw_only(), "strategy"_a = "heap", "smooth"_a = py::none(),
       "size_factor"_a = 1.0, "size"_a = py::none(), "seed"_a = 1, "triangulator"_a = "incremental",
       "boundary_only"_a = false, "max_elements"_a = 200e6, "time_limit"_a = py::none(),
       "size_from"_a = py::none(), "gradation"_a = py::none(), "threads"_a = 0,
-      "strip_triangles"_a = 200e3, kMeshModelDoc);
+      "piece_triangles"_a = 200e3, kMeshModelDoc);
 }
 
 }  // namespace frontmesh::python

@@ -230,7 +230,7 @@ class Advancer {
   }
 
   // Whether the test just made asked about a box beyond the fence (then it answers no: what lies
-  // there may have changed in another strip), remembered for the step.
+  // there may have changed in another piece), remembered for the step.
   bool note_blind() const {
     step_blind_ = step_blind_ || blind_;
     return blind_;
@@ -431,9 +431,9 @@ void add_stats(FrontStats& sum, const FrontStats& part) {
 // long against the local rho. Only the balance of the work depends on this estimate, never
 // whether the points are right.
 std::vector<Fence> pieces_of(const std::vector<Vec2>& points, const Segments& segments, const SizeField& size,
-                             double strip_triangles) {
+                             double piece_triangles) {
   std::vector<Fence> one(1);
-  if (!(strip_triangles > 0.0) || segments.empty()) return one;
+  if (!(piece_triangles > 0.0) || segments.empty()) return one;
   BBox box;
   for (Vec2 p : points) box.add(p);
   if (!(box.width() > 0.0 && box.height() > 0.0)) return one;
@@ -468,13 +468,13 @@ std::vector<Fence> pieces_of(const std::vector<Vec2>& points, const Segments& se
     return sum;
   };
   // A coarse grid first: most domains are far below two pieces, and then cost almost nothing.
-  if (sum_of(grid_counts(16)) < 1.5 * strip_triangles) return one;
+  if (sum_of(grid_counts(16)) < 1.5 * piece_triangles) return one;
   const int n = 256;
   std::vector<double> counts = grid_counts(n);
   double sum = sum_of(counts);
   // A power of two, so that the pieces share 2, 4, 8 or 16 cores evenly.
   int pieces = 1;
-  while (pieces * 2 <= kMaxStrips && pieces * 2 * strip_triangles <= sum) pieces *= 2;
+  while (pieces * 2 <= kMaxPieces && pieces * 2 * piece_triangles <= sum) pieces *= 2;
   if (pieces == 1) return one;
 
   struct Cells {
@@ -537,7 +537,7 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   for (const std::vector<std::uint32_t>& loop : loops) {
     for (std::size_t i = 0; i < loop.size(); ++i) segments.emplace_back(loop[i], loop[(i + 1) % loop.size()]);
   }
-  std::vector<Fence> fences = pieces_of(points, segments, size, options.strip_triangles);
+  std::vector<Fence> fences = pieces_of(points, segments, size, options.piece_triangles);
   if (fences.size() == 1) return Advancer(points, segments, size, options, Fence{}).run();
 
   // The pieces' fronts, each from the boundary segments that meet its box, each advancing only
@@ -593,7 +593,7 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   }
   InteriorPoints seam = Advancer(all, seams, size, options, Fence{}).run();
   add_stats(result.stats, seam.stats);
-  result.stats.strips = static_cast<int>(pieces);
+  result.stats.pieces = static_cast<int>(pieces);
   result.points.assign(all.begin() + static_cast<std::ptrdiff_t>(points.size()), all.end());
   result.points.insert(result.points.end(), seam.points.begin(), seam.points.end());
   return result;

@@ -54,7 +54,7 @@ Json counts(const Mesh& mesh, const MeshStats& stats) {
   c["boundary_edges"] = mesh.edges.size();
   c["boundary_nodes"] = stats.boundary_nodes;
   c["interior_points"] = stats.interior_points;
-  c["front_strips"] = stats.front_strips;
+  c["front_pieces"] = stats.front_pieces;
   c["predicted_triangles"] = stats.predicted_triangles;
 
   // Per surface: its triangles, the nodes they use, and their alpha range.
@@ -159,7 +159,7 @@ Json report(const ReportInput& in) {
   options["gradation"] = in.result.size.gradation();  // the one used (0 = off)
   options["max_memory_gib"] = o.max_memory_gib;
   options["threads"] = o.threads;
-  options["strip_triangles"] = o.strip_triangles;
+  options["piece_triangles"] = o.piece_triangles;
   r["options"] = options;
 
   r["counts"] = counts(mesh, stats);

@@ -72,7 +72,7 @@ struct SurfaceResult {
   // local ids, kNone on the surface's boundary); empty when not smoothed (no half-edges to read).
   std::vector<Triangle> neighbours;
   std::size_t interior_points = 0;
-  int front_strips = 1;
+  int front_pieces = 1;
   double seconds_front = 0, seconds_triangulate = 0, seconds_smooth = 0;
 };
 
@@ -100,7 +100,7 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
   InteriorPoints interior = place_interior_points(points, local.loops, size, front_options);
   r.seconds_front = seconds_since(stage);
   r.interior_points = interior.points.size();
-  r.front_strips = interior.stats.strips;
+  r.front_pieces = interior.stats.pieces;
   // Interior points in Hilbert order: neighbours in the mesh are near each other in memory,
   // which the later stages (and solvers reading the mesh) run faster on.
   std::vector<std::uint32_t> order = detail::insertion_order(interior.points, 0, false);
@@ -234,7 +234,7 @@ MeshResult mesh(const Model& model, const Options& options) {
   FrontOptions front_options;
   front_options.strategy = options.strategy;
   front_options.seed = options.seed;
-  front_options.strip_triangles = options.strip_triangles;
+  front_options.piece_triangles = options.piece_triangles;
   front_options.monitor = &monitor;
   // The predicted size of the mesh, checked against --max-elements and the memory before any
   // work is done (with point sizes: before their extension is built, which is costly for huge
@@ -310,7 +310,7 @@ MeshResult mesh(const Model& model, const Options& options) {
     result.stats.seconds_triangulate += part.seconds_triangulate;
     result.stats.seconds_smooth += part.seconds_smooth;
     result.stats.interior_points += part.interior_points;
-    result.stats.front_strips = std::max(result.stats.front_strips, part.front_strips);
+    result.stats.front_pieces = std::max(result.stats.front_pieces, part.front_pieces);
   }
   // Surfaces do not overlap (validate), so an edge inside a surface is in no other triangle: the
   // open edges are the only ones left to pair, and the table is compute_neighbours' (tested).

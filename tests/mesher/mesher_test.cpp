@@ -425,21 +425,21 @@ double closest_relative(const StageTwo& s) {
   return closest;
 }
 
-// Stage 2 in strips: the strips' fronts and the seams' give the same points on any number of
+// Stage 2 in pieces: the pieces' fronts and the seams' give the same points on any number of
 // threads, the seams are closed (no segment given up) and no point comes closer to another across
 // a seam than the fronts allow anywhere else.
-TEST(FrontStrips, SamePointsWhateverTheThreadsAndClosedSeams) {
+TEST(FrontPieces, SamePointsWhateverTheThreadsAndClosedSeams) {
   Model model = read_geo_file(testing::shared_case("naca0012_f5.geo")).model;
   FrontOptions one;
-  one.strip_triangles = 0;
+  one.piece_triangles = 0;
   StageTwo single = stage_two(model, one);
-  EXPECT_EQ(single.interior.stats.strips, 1);
+  EXPECT_EQ(single.interior.stats.pieces, 1);
   EXPECT_EQ(single.interior.stats.left_to_seams, 0u);
-  FrontOptions strips;
-  strips.strip_triangles = 200;  // the case has about 930 triangles: four strips
-  strips.threads = 1;
-  StageTwo reference = stage_two(model, strips);
-  EXPECT_EQ(reference.interior.stats.strips, 4);
+  FrontOptions pieces;
+  pieces.piece_triangles = 200;  // the case has about 930 triangles: four pieces
+  pieces.threads = 1;
+  StageTwo reference = stage_two(model, pieces);
+  EXPECT_EQ(reference.interior.stats.pieces, 4);
   EXPECT_GT(reference.interior.stats.left_to_seams, 0u);
   EXPECT_EQ(reference.interior.stats.set_aside, 0u);
   // About as many points as one front places.
@@ -447,42 +447,42 @@ TEST(FrontStrips, SamePointsWhateverTheThreadsAndClosedSeams) {
               0.05 * static_cast<double>(single.interior.points.size()));
   EXPECT_GE(closest_relative(reference), 0.6 * closest_relative(single));
   for (int threads : {2, 3, 0}) {
-    strips.threads = threads;
-    StageTwo again = stage_two(model, strips);
+    pieces.threads = threads;
+    StageTwo again = stage_two(model, pieces);
     EXPECT_EQ(again.interior.points, reference.interior.points) << threads << " threads";
   }
 }
 
-// Below twice strip_triangles there is one front: the same mesh as with strips switched off.
-TEST(FrontStrips, SmallDomainsKeepOneFront) {
+// Below twice piece_triangles there is one front: the same mesh as with pieces switched off.
+TEST(FrontPieces, SmallDomainsKeepOneFront) {
   Model model = read_geo_file(testing::shared_case("naca0012_f5.geo")).model;
   Options off;
-  off.strip_triangles = 0;
+  off.piece_triangles = 0;
   MeshResult r = mesh(model);
-  EXPECT_EQ(r.stats.front_strips, 1);
+  EXPECT_EQ(r.stats.front_pieces, 1);
   EXPECT_EQ(msh_text(r.mesh), msh_text(mesh(model, off).mesh));
 }
 
-// The strips' meshes are valid, as good as one front's, and the same bytes on any number of
-// threads; also where the strips are narrower than the elements (everything is left to the seams).
-TEST(FrontStrips, ValidMeshesAsGoodAsOneFront) {
+// The pieces' meshes are valid, as good as one front's, and the same bytes on any number of
+// threads; also where the pieces are narrower than the elements (everything is left to the seams).
+TEST(FrontPieces, ValidMeshesAsGoodAsOneFront) {
   struct Case {
     std::string name;
     Model model;
-    double strip_triangles;
+    double piece_triangles;
   };
   std::vector<Case> cases = {{"naca0012_f5", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 200},
                              {"naca0012_f6", read_geo_file(testing::shared_case("naca0012_f6.geo")).model, 300},
-                             {"square, strips narrower than the elements", model_of(kSquare), 10}};
+                             {"square, pieces narrower than the elements", model_of(kSquare), 10}};
   for (const Case& c : cases) {
     Options one;
-    one.strip_triangles = 0;
+    one.piece_triangles = 0;
     QualitySummary single = measure_quality(mesh(c.model, one).mesh, nullptr);
     Options options;
-    options.strip_triangles = c.strip_triangles;
+    options.piece_triangles = c.piece_triangles;
     options.threads = 1;
     MeshResult r = mesh(c.model, options);
-    EXPECT_GE(r.stats.front_strips, 4) << c.name;
+    EXPECT_GE(r.stats.front_pieces, 4) << c.name;
     EXPECT_EQ(check_mesh(r.mesh, c.model), "") << c.name;
     QualitySummary q = measure_quality(r.mesh, &r.size);
     EXPECT_GE(q.alpha_min, 0.80) << c.name;

@@ -133,7 +133,7 @@ TEST(RandomModels, GeneratorReachesEveryKind) {
                          "bspline", "spline", "no holes", "[circle of", "[polygon of", "[periodic bspline",
                          "size constant", "size linear", "size gradient 10:1", "size gradient 100:1",
                          "size radial", "size step", "size wave", "size point sizes", "--strategy random",
-                         "--strategy fifo", "--triangulator frontal", "--smooth 0", "--strip-triangles", "scale 1e-06",
+                         "--strategy fifo", "--triangulator frontal", "--smooth 0", "--piece-triangles", "scale 1e-06",
                          "scale 1e+06", "scale 9.53674e-07", "scale 0.001", "scale 1000"};
   int shifted = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {

@@ -739,16 +739,16 @@ def test_threads_gradation_and_size_from_keywords(tmp_path):
         frontmesh.mesh(three, size_from=tmp_path / "missing.msh")
 
 
-def test_strip_triangles_keyword():
+def test_piece_triangles_keyword():
     naca = naca_path()
     # About 930 triangles: pieces of at least 200 make four; the same mesh on one and two threads.
-    one = frontmesh.mesh(naca, strip_triangles=200, threads=1)
-    two = frontmesh.mesh(naca, strip_triangles=200, threads=2)
+    one = frontmesh.mesh(naca, piece_triangles=200, threads=1)
+    two = frontmesh.mesh(naca, piece_triangles=200, threads=2)
     assert np.array_equal(one.points, two.points) and np.array_equal(one.triangles, two.triangles)
-    single = frontmesh.mesh(naca, strip_triangles=0)
+    single = frontmesh.mesh(naca, piece_triangles=0)
     assert not np.array_equal(one.points, single.points)
     assert one.quality()[0].min() > 0.8
     # Below twice the default (200,000) the default is one front.
     assert np.array_equal(frontmesh.mesh(naca).points, single.points)
-    with pytest.raises(frontmesh.UsageError, match="strip_triangles"):
-        frontmesh.mesh(naca, strip_triangles=-1)
+    with pytest.raises(frontmesh.UsageError, match="piece_triangles"):
+        frontmesh.mesh(naca, piece_triangles=-1)

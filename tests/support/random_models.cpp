@@ -722,8 +722,8 @@ static RandomModel draw_model(Choices& c, const RandomModelOptions& options, boo
     m.options.triangulator = c.chance(0.7) ? Triangulator::incremental : Triangulator::frontal;
     const std::uint32_t smooth = c.below(10);
     m.options.smooth = smooth < 6 ? -1 : (smooth < 8 ? 0 : static_cast<int>(1 + c.below(5)));
-    // Stage 2 in strips for a few hundred triangles (the default starts at 400,000).
-    if (c.chance(0.3)) m.options.strip_triangles = static_cast<double>(20 + c.below(200));
+    // Stage 2 in pieces for a few hundred triangles (the default starts at 400,000).
+    if (c.chance(0.3)) m.options.piece_triangles = static_cast<double>(20 + c.below(200));
   }
 
   std::string holes = a.hole_names.empty() ? std::string("no holes") : "holes:";
@@ -821,8 +821,8 @@ std::string options_to_arguments(const Options& options) {
   if (options.strategy == Strategy::random) out += fmt::format(" --seed {}", options.seed);
   out += fmt::format(" --triangulator {}", triangulator_name(options.triangulator));
   if (options.smooth >= 0) out += fmt::format(" --smooth {}", options.smooth);
-  if (options.strip_triangles != Options{}.strip_triangles) {
-    out += fmt::format(" --strip-triangles {}", num(options.strip_triangles));
+  if (options.piece_triangles != Options{}.piece_triangles) {
+    out += fmt::format(" --piece-triangles {}", num(options.piece_triangles));
   }
   if (options.size_factor != 1.0) out += fmt::format(" --size-factor {}", num(options.size_factor));
   if (options.size_expression) out += fmt::format(" --size \"{}\"", *options.size_expression);
