@@ -82,9 +82,9 @@ def main():
             geo = os.path.join(tmp, "case.geo")
             make_case(geo, n, args.func)
             msh, report, node = (os.path.join(tmp, x) for x in ("fm.msh", "fm.json", "fm.node"))
-            command = [args.frontmesh, geo, "-q", "-o", msh, "--binary", "--report", report]
-            if args.threads != 1:
-                command += ["--threads", str(args.threads)]
+            # Always the thread count asked for: frontmesh's own default is every core.
+            command = [args.frontmesh, geo, "-q", "-o", msh, "--binary", "--report", report,
+                       "--threads", str(args.threads)]
             best = None
             for _ in range(args.repeat):  # the fastest run, with its own report
                 seconds, rss, _ = timed(command)

@@ -64,6 +64,7 @@ struct FrontStats {
   std::size_t set_aside = 0;      // segments given up
   std::size_t left_to_seams = 0;  // steps of a piece's front that would have looked beyond it
   int pieces = 1;                 // the fronts before the seams' (1: one front)
+  std::size_t seam_steps = 0, seam_points = 0;  // of the seams' front (in the figures above too)
 };
 
 inline constexpr int kMaxPieces = 16;

@@ -593,6 +593,8 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   }
   InteriorPoints seam = Advancer(all, seams, size, options, Fence{}).run();
   add_stats(result.stats, seam.stats);
+  result.stats.seam_steps = seam.stats.steps;
+  result.stats.seam_points = seam.stats.points_added;
   result.stats.pieces = static_cast<int>(pieces);
   result.points.assign(all.begin() + static_cast<std::ptrdiff_t>(points.size()), all.end());
   result.points.insert(result.points.end(), seam.points.begin(), seam.points.end());

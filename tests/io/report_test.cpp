@@ -42,12 +42,14 @@ TEST(Report, KeysAndValuesOfTheNacaMesh) {
   EXPECT_TRUE(r["options"]["size_from"].is_null());
   EXPECT_EQ(r["options"]["gradation"], result.size.gradation());
   EXPECT_EQ(r["options"]["threads"], 0);
+  EXPECT_EQ(r["options"]["piece_triangles"], options.piece_triangles);
 
   const Mesh& mesh = result.mesh;
   const Json& c = r["counts"];
   EXPECT_EQ(c["nodes"], mesh.points.size());
   EXPECT_EQ(c["triangles"], mesh.triangles.size());
   EXPECT_EQ(c["boundary_edges"], mesh.edges.size());
+  EXPECT_EQ(c["front_pieces"], result.stats.front_pieces);
   ASSERT_EQ(c["surfaces"].size(), 1u);
   EXPECT_EQ(c["surfaces"][0]["triangles"], mesh.triangles.size());
   EXPECT_EQ(c["surfaces"][0]["nodes"], mesh.points.size());

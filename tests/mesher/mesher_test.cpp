@@ -441,6 +441,8 @@ TEST(FrontPieces, SamePointsWhateverTheThreadsAndClosedSeams) {
   StageTwo reference = stage_two(model, pieces);
   EXPECT_EQ(reference.interior.stats.pieces, 4);
   EXPECT_GT(reference.interior.stats.left_to_seams, 0u);
+  EXPECT_GT(reference.interior.stats.seam_points, 0u);
+  EXPECT_LT(reference.interior.stats.seam_steps, reference.interior.stats.steps / 2);
   EXPECT_EQ(reference.interior.stats.set_aside, 0u);
   // About as many points as one front places.
   EXPECT_NEAR(static_cast<double>(reference.interior.points.size()), static_cast<double>(single.interior.points.size()),
