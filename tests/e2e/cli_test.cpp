@@ -214,6 +214,26 @@ TEST(Cli, ThreadsGiveTheSameBytes) {
   EXPECT_EQ(read_text(dir + "/naca1.msh"), read_text(dir + "/naca3.msh"));
 }
 
+// Stage 2 in pieces (--piece-triangles): the report counts them, and the bytes are the same on any
+// number of threads; a negative count is a usage error.
+TEST(Cli, PiecesGiveTheSameBytesWhateverTheThreads) {
+  std::string dir = testing::temp_dir("cli-pieces");
+  std::string naca = testing::shared_case("naca0012_f5.geo");
+  for (const char* n : {"1", "2"}) {
+    ASSERT_EQ(run_cli({naca, "--size-factor", "0.5", "--piece-triangles", "500", "--threads", n, "-q", "--binary",
+                       "--report", dir + "/r" + n + ".json", "-o", dir + "/p" + n + ".msh"})
+                  .exit_code,
+              0);
+  }
+  EXPECT_EQ(read_text(dir + "/p1.msh"), read_text(dir + "/p2.msh"));
+  // About 3,900 triangles: pieces of at least 500 make four.
+  EXPECT_NE(read_text(dir + "/r1.json").find("\"front_pieces\": 4,"), std::string::npos) << read_text(dir + "/r1.json");
+  auto bad = run_cli({naca, "--piece-triangles", "-1", "-o", dir + "/bad.msh"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--piece-triangles"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad.msh"));
+}
+
 // The size expression as machine code (the default on x86-64) and interpreted
 // (FRONTMESH_NATIVE_EXPRESSIONS=0): the same bytes.
 TEST(Cli, NativeExpressionsGiveTheSameBytes) {
