@@ -16,6 +16,10 @@
 // defers the segment; a segment deferred too often is set aside (it stays on the front as an
 // obstacle). So the loop ends on every valid domain; set-aside pockets are triangulated by
 // stage (3) without interior points.
+//
+// Large domains (FrontOptions::piece_triangles) are meshed in pieces: boxes whose fronts advance
+// independently, each only where its steps stay inside its box, then one front closes the seams
+// between them (docs/algorithms.md, stage 2). The points do not depend on the number of threads.
 #pragma once
 
 #include <cstdint>
