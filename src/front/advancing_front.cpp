@@ -82,6 +82,12 @@ struct Fence {
   bool meets(const BBox& box) const {
     return !(box.hi.x < lo.x || box.lo.x > hi.x || box.hi.y < lo.y || box.lo.y > hi.y);
   }
+  BBox box() const {
+    BBox b;
+    b.lo = lo;
+    b.hi = hi;
+    return b;
+  }
 };
 
 class Advancer {
@@ -102,7 +108,7 @@ class Advancer {
                  if (monitor) monitor->poll("the advancing front (spatial index)");
                  return size.at_or_nan(p);
                },
-               kLeafFactor, QuadIndex::kDefaultDepth, fence_box(fence)),
+               kLeafFactor, QuadIndex::kDefaultDepth, fence.box()),
         front_(points_, index_, options.strategy, options.seed) {
     for (auto [a, b] : segments) front_.add(a, b);
   }
@@ -143,13 +149,6 @@ class Advancer {
   }
 
  private:
-  static BBox fence_box(const Fence& f) {
-    BBox b;
-    b.lo = f.lo;
-    b.hi = f.hi;
-    return b;
-  }
-
   static BBox bounds(const std::vector<Vec2>& points) {
     BBox b;
     for (Vec2 p : points) b.add(p);
@@ -488,6 +487,10 @@ std::vector<Fence> pieces_of(const std::vector<Vec2>& points, const Segments& se
     for (const Cells& p : parts) {
       bool across_x = (p.c1 - p.c0) * dx >= (p.r1 - p.r0) * dy;  // cut the longer side
       int lo = across_x ? p.c0 : p.r0, hi = across_x ? p.c1 : p.r1;
+      if (hi - lo < 2) {  // one grid line thick: left whole
+        halves.push_back(p);
+        continue;
+      }
       std::vector<double> line(static_cast<std::size_t>(hi - lo), 0.0);
       double total = 0.0;
       for (int r = p.r0; r < p.r1; ++r) {
@@ -505,10 +508,6 @@ std::vector<Fence> pieces_of(const std::vector<Vec2>& points, const Segments& se
         if (below >= 0.5 * total) break;
       }
       Cells first = p, second = p;
-      if (hi - lo < 2) {  // one grid line thick: left whole
-        halves.push_back(p);
-        continue;
-      }
       if (across_x) {
         first.c1 = second.c0 = cut;
         first.fence.hi.x = second.fence.lo.x = box.lo.x + cut * dx;

@@ -99,7 +99,6 @@ void QuadIndex::build(std::uint32_t node, Vec2 centre, double half, int depth, c
       if (h > 0.0 && std::isfinite(h)) smallest = std::min(smallest, h);
     }
   }
-  depth_ = std::max(depth_, depth);
   if (depth >= max_depth || !(2.0 * half > cell_factor * smallest)) {
     ++leaf_count_;
     return;
