@@ -37,7 +37,7 @@ struct CommandLine {
   std::string report;
   std::string plot, plot_quality, plot_size, plot_window;
   std::string strategy = "heap";
-  std::string triangulator = "incremental";
+  std::string triangulator = "front";
   frontmesh::Options options;
   bool quiet = false;
   bool verbose = false;
@@ -158,8 +158,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"heap", "random", "fifo"}));
   app.add_option("--seed", cli.options.seed, "seed for --strategy random");
   app.add_option("--triangulator", cli.triangulator,
-                 "stage 3: incremental (default, faster) or frontal (advancing-front Delaunay after Lo)")
-      ->check(CLI::IsMember({"frontal", "incremental"}));
+                 "stage 3: front (default: stage 2's own triangles flipped to Delaunay), incremental "
+                 "(insertion in Hilbert/BRIO order) or frontal (advancing-front Delaunay after Lo)")
+      ->check(CLI::IsMember({"frontal", "incremental", "front"}));
   app.add_option("--smooth", cli.options.smooth, "Laplacian smoothing sweeps (0 = none)")
       ->check(CLI::Range(0, 1000));
   app.add_option("--size-factor", cli.options.size_factor, "multiply the mesh size everywhere")
@@ -200,6 +201,8 @@ int main(int argc, char** argv) {
   if (cli.strategy == "random") cli.options.strategy = frontmesh::Strategy::random;
   if (cli.strategy == "fifo") cli.options.strategy = frontmesh::Strategy::fifo;
   if (cli.triangulator == "frontal") cli.options.triangulator = frontmesh::Triangulator::frontal;
+  if (cli.triangulator == "incremental") cli.options.triangulator = frontmesh::Triangulator::incremental;
+  if (cli.triangulator == "front") cli.options.triangulator = frontmesh::Triangulator::front;
 
   try {
     return run(cli);

@@ -16,10 +16,12 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "frontmesh/core.h"
 #include "frontmesh/front.h"
+#include "frontmesh/halfedge.h"
 
 namespace frontmesh {
 
@@ -80,5 +82,30 @@ struct IncrementalStats {
 std::vector<Triangle> triangulate_incremental(const std::vector<Vec2>& points,
                                               const std::vector<std::vector<std::uint32_t>>& loops,
                                               IncrementalStats* stats = nullptr);
+
+// --- the advancing front's own triangles ---------------------------------------------------------
+//
+// delaunay_from_front() makes the same constrained Delaunay triangulation from the triangles
+// stage (2) formed (FrontOptions::keep_triangles), already paired into half-edges there:
+//  1. The pockets no front closed (FrontTriangulation::open, usually none) are triangulated by
+//     triangulate_incremental and joined to the rest.
+//  2. The whole is checked to be a triangulation of the domain (every triangle counter-clockwise
+//     by the exact orient2d, twins consistent, the half-edges without a twin exactly the loops'
+//     edges, once each, every point a corner).
+//  3. Lawson's flips with the exact incircle until every edge not on the boundary is locally
+//     Delaunay, which makes it the constrained Delaunay triangulation (for points in general
+//     position the one triangulate_incremental gives).
+//  4. The triangles renumbered as HalfEdgeMesh's constructor numbers them, rotated and sorted
+//     (HalfEdgeMesh::sort_triangles).
+// The points are moved into the mesh. std::nullopt, with the points left as they were, when
+// step 1 or 2 fails; the caller then triangulates the points itself.
+struct FromFrontStats {
+  std::size_t pocket_triangles = 0;  // triangles of step 1
+  std::size_t flips = 0;             // of step 3
+};
+
+std::optional<HalfEdgeMesh> delaunay_from_front(std::vector<Vec2>& points, FrontTriangulation formed,
+                                                const std::vector<std::vector<std::uint32_t>>& loops,
+                                                int threads = 1, FromFrontStats* stats = nullptr);
 
 }  // namespace frontmesh

@@ -9,8 +9,9 @@
 // away from every front point and segment; otherwise a nearby front point closes the segment
 // instead. The front is updated (AB leaves; AP and PB join unless their reverses are on the
 // front, which they then close). A quadtree over the active points and the live segments, with
-// leaves following rho, keeps each query local. Only the points are kept: stage (3)
-// triangulates them.
+// leaves following rho, keeps each query local. Only the points are kept, for stage (3) to
+// triangulate, unless FrontOptions::keep_triangles asks for the triangles the front formed too
+// (then stage (3) may flip those to Delaunay instead: Triangulator::front).
 //
 // Termination: every step forms a triangle of positive area inside the unmeshed region, or
 // defers the segment; a segment deferred too often is set aside (it stays on the front as an
@@ -57,6 +58,9 @@ struct FrontOptions {
   // pieces, never on the threads. 0: one front (the paper's method).
   double piece_triangles = 200e3;
   int threads = 1;                   // 0 = all cores
+  // Record the triangles the fronts form (InteriorPoints::triangulation). The points do not
+  // depend on it.
+  bool keep_triangles = false;
   const RunMonitor* monitor = nullptr;  // polled in the loop (--time-limit)
 };
 
@@ -73,9 +77,25 @@ struct FrontStats {
 
 inline constexpr int kMaxPieces = 16;
 
+// The triangles the fronts formed, as half-edges (halfedge.h's layout): half-edge e = 3 t + k of
+// triangle t runs counter-clockwise from origin[e] to origin[next(e)]; twin[e] is the half-edge
+// across it, kNone on the boundary and on the open segments. Node ids: the boundary nodes, then
+// InteriorPoints::points.
+struct FrontTriangulation {
+  std::vector<std::uint32_t> origin, twin;
+  // What no front closed (set-aside segments and the pockets they bound): segments a -> b with
+  // the unmeshed region on their left and, on their right, the half-edge b -> a (kNone when the
+  // segment is a boundary segment).
+  struct Open {
+    std::uint32_t a, b, right;
+  };
+  std::vector<Open> open;
+};
+
 struct InteriorPoints {
   std::vector<Vec2> points;  // the new points only
   FrontStats stats;
+  FrontTriangulation triangulation;  // with FrontOptions::keep_triangles
 };
 
 // `points` are the boundary nodes; `loops` the boundary as closed node loops (indices into

@@ -34,6 +34,15 @@ class HalfEdgeMesh {
   // once copied, before the twins are paired: a caller that moves them in does not hold them
   // through the construction's peak.
   HalfEdgeMesh(std::vector<Vec2> points, std::vector<std::array<std::uint32_t, 3>> triangles);
+  // From half-edges already paired, in this layout (origin[3 t + k], twin[e] or kNone). The
+  // caller vouches for them; check() verifies.
+  HalfEdgeMesh(std::vector<Vec2> points, std::vector<std::uint32_t> origin, std::vector<std::uint32_t> twin);
+
+  // Renumbers the triangles as the constructor from triangles numbers them when they come
+  // rotated to start at their smallest node and in lexicographic order (what
+  // detail::sort_by_first_node gives): the same mesh with the same numbering as built that way,
+  // without pairing the twins again.
+  void sort_triangles();
 
   static constexpr std::uint32_t next(std::uint32_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
   static constexpr std::uint32_t prev(std::uint32_t e) { return e % 3 == 0 ? e + 2 : e - 1; }

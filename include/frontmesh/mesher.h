@@ -19,10 +19,11 @@
 
 namespace frontmesh {
 
-// Which triangulator makes stage (3); both give the constrained Delaunay triangulation.
+// Which triangulator makes stage (3); all give the constrained Delaunay triangulation.
 enum class Triangulator {
   frontal,      // advancing-front Delaunay after S.H. Lo (the paper's stage 3)
-  incremental,  // incremental insertion in Hilbert/BRIO order with Lawson flips (faster; default)
+  incremental,  // incremental insertion in Hilbert/BRIO order with Lawson flips
+  front,        // stage (2)'s own triangles flipped to Delaunay (delaunay_from_front; default)
 };
 
 const char* triangulator_name(Triangulator t);
@@ -30,7 +31,7 @@ const char* triangulator_name(Triangulator t);
 struct Options {
   Strategy strategy = Strategy::heap;  // --strategy
   std::uint64_t seed = 1;              // --seed, for Strategy::random
-  Triangulator triangulator = Triangulator::incremental;  // --triangulator
+  Triangulator triangulator = Triangulator::front;  // --triangulator
   int smooth = -1;                     // --smooth N sweeps; -1 = the model's Mesh.Smoothing, else the default
   bool boundary_only = false;          // --boundary-only: stop after stage (1)
   double size_factor = 1.0;            // --size-factor: multiplies rho everywhere

@@ -98,7 +98,8 @@ Strategy parse_strategy(const std::string& name) {
 Triangulator parse_triangulator(const std::string& name) {
   if (name == "incremental") return Triangulator::incremental;
   if (name == "frontal") return Triangulator::frontal;
-  throw UsageError(fmt::format("unknown triangulator \"{}\"; use incremental or frontal", name));
+  if (name == "front") return Triangulator::front;
+  throw UsageError(fmt::format("unknown triangulator \"{}\"; use incremental, frontal or front", name));
 }
 
 struct Keywords {
@@ -288,7 +289,7 @@ py::dict summary_dict(const QualitySummary& q) {
 
 const char* const kMeshDoc =
     R"doc(frontmesh.mesh(source, *, strategy="heap", smooth=None, size_factor=1.0, size=None, seed=1,
-               triangulator="incremental", boundary_only=False, max_elements=2e8, time_limit=None,
+               triangulator="front", boundary_only=False, max_elements=2e8, time_limit=None,
                size_from=None, gradation=None, threads=0, piece_triangles=200000) -> Mesh
 
 Meshes a model with the heap-driven advancing front (the command line's pipeline).
@@ -322,8 +323,10 @@ size : None, str, float or callable
       positive and finite anywhere in the bounding box is an InvalidSizeField error.
 seed : int
     Seed for strategy="random".
-triangulator : "incremental" | "frontal"
-    Stage 3: incremental constrained Delaunay (faster) or the advancing-front Delaunay after Lo.
+triangulator : "front" | "incremental" | "frontal"
+    Stage 3: stage 2's own triangles flipped to constrained Delaunay (the default, fastest),
+    incremental constrained Delaunay, or the advancing-front Delaunay after Lo. All three give
+    the same triangulation (for points in general position).
 boundary_only : bool
     Stop after the boundary discretization: a Mesh with nodes and boundary edges, no triangles.
 max_elements : float
@@ -374,7 +377,7 @@ Example
 
 const char* const kMeshModelDoc =
     R"doc(frontmesh.mesh_model(model, *, strategy="heap", smooth=None, size_factor=1.0, size=None, seed=1,
-                     triangulator="incremental", boundary_only=False, max_elements=2e8, time_limit=None,
+                     triangulator="front", boundary_only=False, max_elements=2e8, time_limit=None,
                size_from=None, gradation=None, threads=0, piece_triangles=200000) -> Mesh
 
 Meshes a Model built with frontmesh.Model (or read with Model.from_geo). The keywords are those
@@ -695,7 +698,7 @@ input hash, version) as a str; also written to `path` when given (atomically).)d
         return run(read_model_file(path.cast<std::string>()), k);
       },
       "source"_a, py::kw_only(), "strategy"_a = "heap", "smooth"_a = py::none(),
-      "size_factor"_a = 1.0, "size"_a = py::none(), "seed"_a = 1, "triangulator"_a = "incremental",
+      "size_factor"_a = 1.0, "size"_a = py::none(), "seed"_a = 1, "triangulator"_a = "front",
       "boundary_only"_a = false, "max_elements"_a = 200e6, "time_limit"_a = py::none(),
       "size_from"_a = py::none(), "gradation"_a = py::none(), "threads"_a = 0,
       "piece_triangles"_a = 200e3, kMeshDoc);
@@ -712,7 +715,7 @@ input hash, version) as a str; also written to `path` when given (atomically).)d
         return run(model, k);
       },
       "model"_a, py::kw_only(), "strategy"_a = "heap", "smooth"_a = py::none(),
-      "size_factor"_a = 1.0, "size"_a = py::none(), "seed"_a = 1, "triangulator"_a = "incremental",
+      "size_factor"_a = 1.0, "size"_a = py::none(), "seed"_a = 1, "triangulator"_a = "front",
       "boundary_only"_a = false, "max_elements"_a = 200e6, "time_limit"_a = py::none(),
       "size_from"_a = py::none(), "gradation"_a = py::none(), "threads"_a = 0,
       "piece_triangles"_a = 200e3, kMeshModelDoc);

@@ -93,9 +93,13 @@ struct Fence {
 class Advancer {
  public:
   // `points` are the front's points (new ones are appended); `segments` the front, a -> b with
-  // the unmeshed region on the left.
+  // the unmeshed region on the left. With options.keep_triangles, `formed` holds the triangles
+  // made before (empty for a first front), which this one extends, and rights[i] is the
+  // half-edge of `formed` on the right of segments[i] (kNone for a boundary segment; all kNone
+  // when rights is empty).
   Advancer(const std::vector<Vec2>& points, const Segments& segments, const SizeField& size,
-           const FrontOptions& options, Fence fence)
+           const FrontOptions& options, Fence fence, FrontTriangulation formed = {},
+           const std::vector<std::uint32_t>& rights = {})
       : points_(points),
         size_(size),
         options_(options),
@@ -109,8 +113,12 @@ class Advancer {
                  return size.at_or_nan(p);
                },
                kLeafFactor, QuadIndex::kDefaultDepth, fence.box()),
-        front_(points_, index_, options.strategy, options.seed) {
-    for (auto [a, b] : segments) front_.add(a, b);
+        front_(points_, index_, options.strategy, options.seed),
+        formed_(std::move(formed)) {
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      std::uint32_t s = front_.add(segments[i].first, segments[i].second);
+      if (options_.keep_triangles) set_right(s, rights.empty() ? kNone : rights[i]);
+    }
   }
 
   InteriorPoints run() {
@@ -138,6 +146,11 @@ class Advancer {
     InteriorPoints result;
     result.points.assign(points_.begin() + static_cast<std::ptrdiff_t>(first_new), points_.end());
     result.stats = stats_;
+    if (options_.keep_triangles) {
+      result.triangulation = std::move(formed_);
+      result.triangulation.open.clear();
+      for (std::uint32_t s : front_.live_segments()) result.triangulation.open.push_back({front_.a(s), front_.b(s), right_[s]});
+    }
     return result;
   }
 
@@ -374,10 +387,50 @@ class Advancer {
 
   Step close_with(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint32_t x) {
     ++stats_.closed_with_existing;
-    front_.remove(s);
-    front_.add_or_cancel(a, x);
-    front_.add_or_cancel(x, b);
+    form(s, a, b, x);
     return Step::advanced;
+  }
+
+  // Triangle (a, b, x) over segment s = a -> b: s leaves the front, a -> x and x -> b join it
+  // unless their reverses are on it, which they then close (FrontState::add_or_cancel). With
+  // keep_triangles its half-edges a -> b, b -> x, x -> a are recorded and paired with the
+  // triangles already across its edges: a front segment's right half-edge is the one of the
+  // triangle that made it.
+  void form(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint32_t x) {
+    if (!options_.keep_triangles) {
+      front_.remove(s);
+      front_.add_or_cancel(a, x);
+      front_.add_or_cancel(x, b);
+      return;
+    }
+    const auto e = static_cast<std::uint32_t>(formed_.origin.size());
+    formed_.origin.insert(formed_.origin.end(), {a, b, x});
+    formed_.twin.insert(formed_.twin.end(), {kNone, kNone, kNone});
+    pair(e, right_[s]);
+    front_.remove(s);
+    join(a, x, e + 2);
+    join(x, b, e + 1);
+  }
+
+  // Segment p -> q joins the front with `right` on its right, or closes its reverse.
+  void join(std::uint32_t p, std::uint32_t q, std::uint32_t right) {
+    if (std::uint32_t reverse = front_.find(q, p); reverse != kNone) {
+      pair(right, right_[reverse]);
+      front_.remove(reverse);
+      return;
+    }
+    set_right(front_.add(p, q), right);
+  }
+
+  void pair(std::uint32_t e, std::uint32_t f) {
+    if (f == kNone) return;
+    formed_.twin[e] = f;
+    formed_.twin[f] = e;
+  }
+
+  void set_right(std::uint32_t s, std::uint32_t right) {
+    if (s >= right_.size()) right_.resize(std::max<std::size_t>(s + 1, 2 * right_.size()), kNone);
+    right_[s] = right;
   }
 
   // size_known: the size at p was evaluated without error already (SizeField::at_or_nan gave a
@@ -388,9 +441,7 @@ class Advancer {
     points_.push_back(p);
     front_.point_added(x);
     ++stats_.points_added;
-    front_.remove(s);
-    front_.add_or_cancel(a, x);
-    front_.add_or_cancel(x, b);
+    form(s, a, b, x);
     return Step::advanced;
   }
 
@@ -406,6 +457,8 @@ class Advancer {
   BBox near_box_;  // empty until the first step
   std::vector<NearPoint> near_points_;
   std::vector<NearSegment> near_segments_;
+  FrontTriangulation formed_;         // with keep_triangles
+  std::vector<std::uint32_t> right_;  // per segment id, with keep_triangles
 };
 
 }  // namespace
@@ -567,30 +620,54 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
     if (worker > 0) piece_options.monitor = &monitors[worker - 1];
     Advancer advancer(points, near, worker == 0 ? size : sizes[worker - 1], piece_options, fences[k]);
     parts[k].interior = advancer.run();
-    parts[k].front = advancer.live_front();
+    if (!options.keep_triangles) parts[k].front = advancer.live_front();
   });
 
   // One front of what is left: a segment made in a piece lies inside it, and a boundary segment
   // one piece advanced lies inside that piece, so each piece's front is the true front where the
   // segments' midpoints lie in the piece; a boundary segment no piece advanced is on the front of
   // every piece it meets and taken once, by its midpoint.
+  // With keep_triangles the pieces' triangles are renumbered into one triangulation (nodes as in
+  // `all`, half-edges one piece after another), which the seams' front extends: a segment it
+  // takes from a piece keeps its right half-edge.
   std::vector<Vec2> all = points;
   Segments seams;
+  std::vector<std::uint32_t> rights;
+  FrontTriangulation formed;
+  if (options.keep_triangles) {
+    std::size_t half_edges = 0;
+    for (const Piece& part : parts) half_edges += part.interior.triangulation.origin.size();
+    formed.origin.reserve(half_edges);
+    formed.twin.reserve(half_edges);
+  }
   InteriorPoints result;
   for (std::size_t k = 0; k < pieces; ++k) {
     const std::uint32_t first_new = static_cast<std::uint32_t>(points.size());
     const std::uint32_t offset = static_cast<std::uint32_t>(all.size());
     auto global = [&](std::uint32_t id) { return id < first_new ? id : id - first_new + offset; };
+    auto at = [&](std::uint32_t id) { return id < first_new ? points[id] : parts[k].interior.points[id - first_new]; };
+    FrontTriangulation& piece = parts[k].interior.triangulation;
+    const auto edge_offset = static_cast<std::uint32_t>(formed.origin.size());
+    auto edge = [edge_offset](std::uint32_t e) { return e == kNone ? kNone : e + edge_offset; };
+    if (options.keep_triangles) {
+      for (std::uint32_t v : piece.origin) formed.origin.push_back(global(v));
+      for (std::uint32_t e : piece.twin) formed.twin.push_back(edge(e));
+      for (const FrontTriangulation::Open& o : piece.open) {
+        if (!fences[k].owns(0.5 * (at(o.a) + at(o.b)))) continue;
+        seams.emplace_back(global(o.a), global(o.b));
+        rights.push_back(edge(o.right));
+      }
+      piece = {};
+    }
     for (auto [a, b] : parts[k].front) {
-      Vec2 pa = a < first_new ? points[a] : parts[k].interior.points[a - first_new];
-      Vec2 pb = b < first_new ? points[b] : parts[k].interior.points[b - first_new];
-      if (fences[k].owns(0.5 * (pa + pb))) seams.emplace_back(global(a), global(b));
+      if (fences[k].owns(0.5 * (at(a) + at(b)))) seams.emplace_back(global(a), global(b));
     }
     all.insert(all.end(), parts[k].interior.points.begin(), parts[k].interior.points.end());
     add_stats(result.stats, parts[k].interior.stats);
     parts[k].interior.points = {};
   }
-  InteriorPoints seam = Advancer(all, seams, size, options, Fence{}).run();
+  InteriorPoints seam = Advancer(all, seams, size, options, Fence{}, std::move(formed), rights).run();
+  result.triangulation = std::move(seam.triangulation);
   add_stats(result.stats, seam.stats);
   result.stats.seam_steps = seam.stats.steps;
   result.stats.seam_points = seam.stats.points_added;

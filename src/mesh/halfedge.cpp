@@ -43,6 +43,52 @@ HalfEdgeMesh::HalfEdgeMesh(std::vector<Vec2> points, std::vector<std::array<std:
   rebuild_outgoing();
 }
 
+HalfEdgeMesh::HalfEdgeMesh(std::vector<Vec2> points, std::vector<std::uint32_t> origin, std::vector<std::uint32_t> twin)
+    : points_(std::move(points)), origin_(std::move(origin)), twin_(std::move(twin)) {
+  FRONTMESH_ASSERT(origin_.size() % 3 == 0 && twin_.size() == origin_.size());
+  rebuild_outgoing();
+}
+
+void HalfEdgeMesh::sort_triangles() {
+  const auto count = static_cast<std::uint32_t>(triangle_count());
+  // Per triangle, the corner holding its smallest node (the rotation), then the triangles
+  // rotated so, by a counting sort on that node and each bucket by the other two.
+  std::vector<std::uint8_t> rotation(count);
+  std::vector<std::uint32_t> start(points_.size() + 1, 0);
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const std::uint32_t* c = &origin_[3 * t];
+    const std::uint8_t r = c[0] < c[1] ? (c[0] < c[2] ? 0 : 2) : (c[1] < c[2] ? 1 : 2);
+    rotation[t] = r;
+    ++start[c[r] + 1];
+  }
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> order(count);  // new position -> old triangle
+  for (std::uint32_t t = 0; t < count; ++t) order[start[origin_[3 * t + rotation[t]]]++] = t;
+  auto corner = [&](std::uint32_t t, std::uint32_t k) { return origin_[3 * t + (rotation[t] + k) % 3]; };
+  std::uint32_t begin = 0;
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) {
+    detail::sort_bucket(order.data() + begin, start[v] - begin, [&](std::uint32_t x, std::uint32_t y) {
+      return std::pair(corner(x, 1), corner(x, 2)) < std::pair(corner(y, 1), corner(y, 2));
+    });
+    begin = start[v];
+  }
+  std::vector<std::uint32_t>().swap(start);
+  // Old half-edge 3 t + k becomes 3 position(t) + (k - rotation(t)) mod 3.
+  std::vector<std::uint32_t> moved(origin_.size());
+  for (std::uint32_t at = 0; at < count; ++at) {
+    const std::uint32_t t = order[at];
+    for (std::uint32_t k = 0; k < 3; ++k) moved[3 * t + (rotation[t] + k) % 3] = 3 * at + k;
+  }
+  std::vector<std::uint32_t> origin(origin_.size()), twin(origin_.size());
+  for (std::uint32_t e = 0; e < origin_.size(); ++e) {
+    origin[moved[e]] = origin_[e];
+    twin[moved[e]] = twin_[e] == kNone ? kNone : moved[twin_[e]];
+  }
+  origin_.swap(origin);
+  twin_.swap(twin);
+  rebuild_outgoing();
+}
+
 void HalfEdgeMesh::rebuild_outgoing() {
   outgoing_.assign(points_.size(), kNone);
   boundary_vertex_.assign(points_.size(), 0);
@@ -235,7 +281,9 @@ std::size_t HalfEdgeMesh::lawson(std::vector<std::uint32_t>& stack, std::vector<
     if (flipped) flipped->insert(flipped->end(), {origin_[e], origin_[f], origin_[prev(e)], origin_[prev(f)]});
     flip(e);
     ++flips;
-    for (std::uint32_t x : {next(e), prev(e), next(f), prev(f)}) {
+    // The quadrilateral's four sides, which the flip may have spoilt: c -> a and a -> d in e's
+    // slots, d -> b and b -> c in f's (prev(e) and prev(f) hold the new diagonal).
+    for (std::uint32_t x : {e, next(e), f, next(f)}) {
       if (twin_[x] != kNone) stack.push_back(x);
     }
   }

@@ -97,6 +97,7 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
   FrontOptions front_options = job.front_options;
   front_options.monitor = &monitor;
   front_options.threads = job.stage_threads;
+  front_options.keep_triangles = job.options.triangulator == Triangulator::front;
   InteriorPoints interior = place_interior_points(points, local.loops, size, front_options);
   r.seconds_front = seconds_since(stage);
   r.interior_points = interior.points.size();
@@ -107,22 +108,50 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
   points.reserve(points.size() + order.size());
   for (std::uint32_t i : order) points.push_back(interior.points[i]);
   r.global.resize(points.size(), kNone);
+  FrontTriangulation formed = std::move(interior.triangulation);
+  if (job.options.triangulator == Triangulator::front) {
+    // The formed triangles' nodes in the new order.
+    std::vector<std::uint32_t> renumbered(order.size());
+    for (std::uint32_t at = 0; at < order.size(); ++at) renumbered[order[at]] = static_cast<std::uint32_t>(r.boundary_count + at);
+    auto renumber = [&](std::uint32_t& v) {
+      if (v >= r.boundary_count) v = renumbered[v - r.boundary_count];
+    };
+    for (std::uint32_t& v : formed.origin) renumber(v);
+    for (FrontTriangulation::Open& o : formed.open) {
+      renumber(o.a);
+      renumber(o.b);
+    }
+  }
   interior = {};
+  std::vector<std::uint32_t>().swap(order);
 
   stage = std::chrono::steady_clock::now();
   monitor.check("the triangulation", points.size());
-  r.triangles = job.options.triangulator == Triangulator::frontal
-                    ? triangulate_frontal(points, local.loops, nullptr, &monitor)
-                    : triangulate_incremental(points, local.loops);
-  // Triangles by their smallest node, then the next: the same locality for the half-edges.
-  for (Triangle& t : r.triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-  detail::sort_by_first_node(r.triangles, points.size());
+  // Triangulator::front: the half-edge mesh itself, unless its triangles do not check out (then,
+  // as for incremental, the points are triangulated again).
+  std::optional<HalfEdgeMesh> from_front;
+  if (job.options.triangulator == Triangulator::front) {
+    from_front = delaunay_from_front(points, std::move(formed), local.loops, job.stage_threads);
+  }
+  if (!from_front) {
+    r.triangles = job.options.triangulator == Triangulator::frontal
+                      ? triangulate_frontal(points, local.loops, nullptr, &monitor)
+                      : triangulate_incremental(points, local.loops);
+    // Triangles by their smallest node, then the next: the same locality for the half-edges.
+    for (Triangle& t : r.triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    detail::sort_by_first_node(r.triangles, points.size());
+  }
   r.seconds_triangulate = seconds_since(stage);
 
   stage = std::chrono::steady_clock::now();
-  if (job.sweeps > 0) {
+  if (from_front && job.sweeps == 0) {
+    HalfEdgeMesh::Parts parts = from_front->take();
+    r.triangles = std::move(parts.triangles);
+    points = std::move(parts.points);
+  } else if (job.sweeps > 0) {
     // The points and triangles live in the half-edge copy while it is smoothed (a lower peak).
-    HalfEdgeMesh working(std::move(points), std::move(r.triangles));
+    HalfEdgeMesh working = from_front ? std::move(*from_front) : HalfEdgeMesh(std::move(points), std::move(r.triangles));
+    from_front.reset();
     r.triangles = {};
     SmoothOptions smooth_options;
     smooth_options.sweeps = job.sweeps;
@@ -199,7 +228,12 @@ void refuse_if_too_large(const Options& options, double predicted_triangles) {
 }  // namespace
 
 const char* triangulator_name(Triangulator t) {
-  return t == Triangulator::frontal ? "frontal" : "incremental";
+  switch (t) {
+    case Triangulator::frontal: return "frontal";
+    case Triangulator::incremental: return "incremental";
+    case Triangulator::front: return "front";
+  }
+  return "?";
 }
 
 MeshResult mesh(const Model& model, const Options& options) {

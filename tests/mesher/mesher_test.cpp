@@ -455,6 +455,31 @@ TEST(FrontPieces, SamePointsWhateverTheThreadsAndClosedSeams) {
   }
 }
 
+// The three triangulators give the same mesh, byte for byte, on the shared cases (points in
+// general position: one constrained Delaunay triangulation), with one front and in pieces, also
+// without smoothing; the default is the front's own triangles.
+TEST(Triangulators, SameMeshFromEach) {
+  EXPECT_EQ(Options{}.triangulator, Triangulator::front);
+  for (const char* name : {"naca0012_f5.geo", "naca0012_f6.geo"}) {
+    Model model = read_geo_file(testing::shared_case(name)).model;
+    for (double piece_triangles : {0.0, 200.0}) {
+      for (int smooth : {-1, 0}) {
+        Options options;
+        options.piece_triangles = piece_triangles;
+        options.smooth = smooth;
+        options.threads = 2;
+        const std::string front = msh_text(mesh(model, options).mesh);
+        for (Triangulator other : {Triangulator::incremental, Triangulator::frontal}) {
+          options.triangulator = other;
+          EXPECT_EQ(msh_text(mesh(model, options).mesh), front)
+              << name << ", " << triangulator_name(other) << ", piece_triangles " << piece_triangles << ", smooth "
+              << smooth;
+        }
+      }
+    }
+  }
+}
+
 // Below twice piece_triangles there is one front: the same mesh as with pieces switched off.
 TEST(FrontPieces, SmallDomainsKeepOneFront) {
   Model model = read_geo_file(testing::shared_case("naca0012_f5.geo")).model;

@@ -719,7 +719,9 @@ static RandomModel draw_model(Choices& c, const RandomModelOptions& options, boo
     const std::uint32_t strategy = c.below(10);
     m.options.strategy = strategy < 6 ? Strategy::heap : (strategy < 8 ? Strategy::random : Strategy::fifo);
     m.options.seed = 1 + c.below(1000);
-    m.options.triangulator = c.chance(0.7) ? Triangulator::incremental : Triangulator::frontal;
+    const std::uint32_t triangulator = c.below(10);
+    m.options.triangulator = triangulator < 6 ? Triangulator::front
+                                              : (triangulator < 8 ? Triangulator::incremental : Triangulator::frontal);
     const std::uint32_t smooth = c.below(10);
     m.options.smooth = smooth < 6 ? -1 : (smooth < 8 ? 0 : static_cast<int>(1 + c.below(5)));
     // Stage 2 in pieces for a few hundred triangles (the default starts at 400,000).
