@@ -97,17 +97,17 @@ class Advancer {
   // made before (empty for a first front), which this one extends, and rights[i] is the
   // half-edge of `formed` on the right of segments[i] (kNone for a boundary segment; all kNone
   // when rights is empty).
-  Advancer(const std::vector<Vec2>& points, const Segments& segments, const SizeField& size,
+  Advancer(std::vector<Vec2> points, const Segments& segments, const SizeField& size,
            const FrontOptions& options, Fence fence, FrontTriangulation formed = {},
            const std::vector<std::uint32_t>& rights = {})
-      : points_(points),
+      : points_(std::move(points)),
         size_(size),
         options_(options),
         fence_(fence),
         // The index's leaves follow rho: its construction evaluates rho a few times per leaf
         // and may be long for fine meshes, so it watches the time limit too. Beyond the fence
         // the front does not look: cells there are not split.
-        index_(bounds(points),
+        index_(bounds(points_),
                [&size, monitor = options.monitor](Vec2 p) {
                  if (monitor) monitor->poll("the advancing front (spatial index)");
                  return size.at_or_nan(p);
@@ -635,10 +635,17 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   std::vector<std::uint32_t> rights;
   FrontTriangulation formed;
   if (options.keep_triangles) {
-    std::size_t half_edges = 0;
-    for (const Piece& part : parts) half_edges += part.interior.triangulation.origin.size();
-    formed.origin.reserve(half_edges);
-    formed.twin.reserve(half_edges);
+    // With room for the seams' triangles (a few per segment the pieces leave open; at 1e6 and
+    // 1e7 triangles about 2.5 per open segment, 1 % of the triangles), so that the arrays are not
+    // copied into larger ones at their largest.
+    std::size_t half_edges = 0, open = 0;
+    for (const Piece& part : parts) {
+      half_edges += part.interior.triangulation.origin.size();
+      open += part.interior.triangulation.open.size();
+    }
+    const std::size_t room = 3 * std::max(8 * open, half_edges / 3 / 50);
+    formed.origin.reserve(half_edges + room);
+    formed.twin.reserve(half_edges + room);
   }
   InteriorPoints result;
   for (std::size_t k = 0; k < pieces; ++k) {
@@ -666,14 +673,45 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
     add_stats(result.stats, parts[k].interior.stats);
     parts[k].interior.points = {};
   }
-  InteriorPoints seam = Advancer(all, seams, size, options, Fence{}, std::move(formed), rights).run();
+  // The seams' front needs only the points on its front: the ends of its segments (no other
+  // point can join a front but a new one). They are numbered in their order in `all`, so every
+  // choice that compares ids compares them as before; the seams' own points follow, as in `all`.
+  // Its per-point arrays then stay as small as the seams.
+  std::vector<std::uint32_t> global_of;
+  for (auto [a, b] : seams) global_of.insert(global_of.end(), {a, b});
+  std::sort(global_of.begin(), global_of.end());
+  global_of.erase(std::unique(global_of.begin(), global_of.end()), global_of.end());
+  auto local = [&](std::uint32_t v) {
+    return static_cast<std::uint32_t>(std::lower_bound(global_of.begin(), global_of.end(), v) - global_of.begin());
+  };
+  std::vector<Vec2> seam_points;
+  seam_points.reserve(global_of.size());
+  for (std::uint32_t v : global_of) seam_points.push_back(all[v]);
+  for (auto& [a, b] : seams) {
+    a = local(a);
+    b = local(b);
+  }
+  const auto known = static_cast<std::uint32_t>(global_of.size());
+  const auto first_edge = static_cast<std::uint32_t>(formed.origin.size());
+  InteriorPoints seam = Advancer(std::move(seam_points), seams, size, options, Fence{}, std::move(formed), rights).run();
+  // Back to `all`'s numbering: the seams' triangles and what they left open.
+  const auto offset = static_cast<std::uint32_t>(all.size());
+  auto global = [&](std::uint32_t v) { return v < known ? global_of[v] : v - known + offset; };
   result.triangulation = std::move(seam.triangulation);
+  for (std::size_t e = first_edge; e < result.triangulation.origin.size(); ++e) {
+    result.triangulation.origin[e] = global(result.triangulation.origin[e]);
+  }
+  for (FrontTriangulation::Open& o : result.triangulation.open) {
+    o.a = global(o.a);
+    o.b = global(o.b);
+  }
+  all.insert(all.end(), seam.points.begin(), seam.points.end());
   add_stats(result.stats, seam.stats);
   result.stats.seam_steps = seam.stats.steps;
   result.stats.seam_points = seam.stats.points_added;
   result.stats.pieces = static_cast<int>(pieces);
-  result.points.assign(all.begin() + static_cast<std::ptrdiff_t>(points.size()), all.end());
-  result.points.insert(result.points.end(), seam.points.begin(), seam.points.end());
+  all.erase(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(points.size()));
+  result.points = std::move(all);
   return result;
 }
 

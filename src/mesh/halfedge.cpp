@@ -51,40 +51,60 @@ HalfEdgeMesh::HalfEdgeMesh(std::vector<Vec2> points, std::vector<std::uint32_t> 
 
 void HalfEdgeMesh::sort_triangles() {
   const auto count = static_cast<std::uint32_t>(triangle_count());
-  // Per triangle, the corner holding its smallest node (the rotation), then the triangles
-  // rotated so, by a counting sort on that node and each bucket by the other two.
-  std::vector<std::uint8_t> rotation(count);
+  // Each triangle rotated to start at its smallest node: a counting sort on that node, then each
+  // bucket sorted on the other two. The keys are contiguous (the sort reads no other array) and
+  // hold the other two nodes and the triangle; the bucket gives the first.
+  struct Key {
+    std::uint32_t b, c;
+    std::uint32_t t;
+    bool operator<(const Key& o) const { return b != o.b ? b < o.b : c < o.c; }
+  };
   std::vector<std::uint32_t> start(points_.size() + 1, 0);
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const std::uint32_t* c = &origin_[3 * t];
+    ++start[std::min({c[0], c[1], c[2]}) + 1];
+  }
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
+  std::vector<Key> keys(count);
+  std::vector<std::uint8_t> rotation(count);
   for (std::uint32_t t = 0; t < count; ++t) {
     const std::uint32_t* c = &origin_[3 * t];
     const std::uint8_t r = c[0] < c[1] ? (c[0] < c[2] ? 0 : 2) : (c[1] < c[2] ? 1 : 2);
     rotation[t] = r;
-    ++start[c[r] + 1];
+    keys[start[c[r]]++] = {c[(r + 1) % 3], c[(r + 2) % 3], t};  // start[v] ends as bucket v's end
   }
-  for (std::size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> order(count);  // new position -> old triangle
-  for (std::uint32_t t = 0; t < count; ++t) order[start[origin_[3 * t + rotation[t]]]++] = t;
-  auto corner = [&](std::uint32_t t, std::uint32_t k) { return origin_[3 * t + (rotation[t] + k) % 3]; };
-  std::uint32_t begin = 0;
-  for (std::size_t v = 0; v + 1 < start.size(); ++v) {
-    detail::sort_bucket(order.data() + begin, start[v] - begin, [&](std::uint32_t x, std::uint32_t y) {
-      return std::pair(corner(x, 1), corner(x, 2)) < std::pair(corner(y, 1), corner(y, 2));
-    });
-    begin = start[v];
-  }
-  std::vector<std::uint32_t>().swap(start);
   // Old half-edge 3 t + k becomes 3 position(t) + (k - rotation(t)) mod 3.
   std::vector<std::uint32_t> moved(origin_.size());
-  for (std::uint32_t at = 0; at < count; ++at) {
-    const std::uint32_t t = order[at];
-    for (std::uint32_t k = 0; k < 3; ++k) moved[3 * t + (rotation[t] + k) % 3] = 3 * at + k;
+  std::uint32_t begin = 0;
+  for (std::uint32_t v = 0; v + 1 < start.size(); ++v) {
+    const std::uint32_t end = start[v];
+    detail::sort_bucket(keys.data() + begin, end - begin, std::less<Key>());
+    for (std::uint32_t at = begin; at < end; ++at) {
+      const std::uint32_t t = keys[at].t, r = rotation[t];
+      moved[3 * t + r] = 3 * at;
+      moved[3 * t + (r + 1) % 3] = 3 * at + 1;
+      moved[3 * t + (r + 2) % 3] = 3 * at + 2;
+    }
+    begin = end;
   }
-  std::vector<std::uint32_t> origin(origin_.size()), twin(origin_.size());
-  for (std::uint32_t e = 0; e < origin_.size(); ++e) {
-    origin[moved[e]] = origin_[e];
-    twin[moved[e]] = twin_[e] == kNone ? kNone : moved[twin_[e]];
+  std::vector<std::uint8_t>().swap(rotation);
+  begin = 0;
+  for (std::uint32_t v = 0; v + 1 < start.size(); ++v) {
+    for (std::uint32_t at = begin; at < start[v]; ++at) {
+      origin_[3 * at] = v;
+      origin_[3 * at + 1] = keys[at].b;
+      origin_[3 * at + 2] = keys[at].c;
+    }
+    begin = start[v];
   }
-  origin_.swap(origin);
+  std::vector<Key>().swap(keys);
+  std::vector<std::uint32_t>().swap(start);
+  // The twins in the old order: one scattered read and one scattered write per half-edge.
+  std::vector<std::uint32_t> twin(twin_.size());
+  for (std::uint32_t e = 0; e < twin_.size(); ++e) {
+    const std::uint32_t f = twin_[e];
+    twin[moved[e]] = f == kNone ? kNone : moved[f];
+  }
   twin_.swap(twin);
   rebuild_outgoing();
 }

@@ -752,3 +752,18 @@ def test_piece_triangles_keyword():
     assert np.array_equal(frontmesh.mesh(naca).points, single.points)
     with pytest.raises(frontmesh.UsageError, match="piece_triangles"):
         frontmesh.mesh(naca, piece_triangles=-1)
+
+
+def test_triangulator_keyword():
+    naca = naca_path()
+    # The default is the front's own triangles; every triangulator gives the same mesh here.
+    default = frontmesh.mesh(naca)
+    for name in ["front", "incremental", "frontal"]:
+        other = frontmesh.mesh(naca, triangulator=name, piece_triangles=200)
+        reference = frontmesh.mesh(naca, triangulator="front", piece_triangles=200)
+        assert np.array_equal(other.points, reference.points), name
+        assert np.array_equal(other.triangles, reference.triangles), name
+        m = frontmesh.mesh(naca, triangulator=name)
+        assert np.array_equal(m.points, default.points) and np.array_equal(m.triangles, default.triangles), name
+    with pytest.raises(frontmesh.UsageError, match='use incremental, frontal or front'):
+        frontmesh.mesh(naca, triangulator="lo")
