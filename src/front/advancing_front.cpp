@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/memory.h"
 #include "core/parallel.h"
 #include "front/front_state.h"
 #include "frontmesh/front.h"
@@ -99,7 +100,7 @@ class Advancer {
   // when rights is empty).
   Advancer(std::vector<Vec2> points, const Segments& segments, const SizeField& size,
            const FrontOptions& options, Fence fence, FrontTriangulation formed = {},
-           const std::vector<std::uint32_t>& rights = {})
+           const std::vector<std::uint32_t>& rights = {}, double expected_triangles = 0.0)
       : points_(std::move(points)),
         size_(size),
         options_(options),
@@ -115,6 +116,16 @@ class Advancer {
                kLeafFactor, QuadIndex::kDefaultDepth, fence.box()),
         front_(points_, index_, options.strategy, options.seed),
         formed_(std::move(formed)) {
+    // Room for what the front is expected to make (a piece's estimate, a little above it), so
+    // that its arrays are not copied into ever larger ones (which leaves holes in the heap).
+    if (expected_triangles > 0.0) {
+      const auto triangles = static_cast<std::size_t>(1.2 * expected_triangles) + 64;
+      points_.reserve(points_.size() + triangles / 2);
+      if (options_.keep_triangles) {
+        formed_.origin.reserve(formed_.origin.size() + 3 * triangles);
+        formed_.twin.reserve(formed_.twin.size() + 3 * triangles);
+      }
+    }
     for (std::size_t i = 0; i < segments.size(); ++i) {
       std::uint32_t s = front_.add(segments[i].first, segments[i].second);
       if (options_.keep_triangles) set_right(s, rights.empty() ? kNone : rights[i]);
@@ -483,7 +494,7 @@ void add_stats(FrontStats& sum, const FrontStats& part) {
 // long against the local rho. Only the balance of the work depends on this estimate, never
 // whether the points are right.
 std::vector<Fence> pieces_of(const std::vector<Vec2>& points, const Segments& segments, const SizeField& size,
-                             double piece_triangles) {
+                             double piece_triangles, std::vector<double>& estimates) {
   std::vector<Fence> one(1);
   if (!(piece_triangles > 0.0) || segments.empty()) return one;
   BBox box;
@@ -576,7 +587,14 @@ std::vector<Fence> pieces_of(const std::vector<Vec2>& points, const Segments& se
     if (!cut_any) break;
   }
   std::vector<Fence> fences;
-  for (const Cells& p : parts) fences.push_back(p.fence);
+  for (const Cells& p : parts) {
+    fences.push_back(p.fence);
+    double count = 0.0;
+    for (int r = p.r0; r < p.r1; ++r) {
+      for (int c = p.c0; c < p.c1; ++c) count += counts[static_cast<std::size_t>(r) * n + c];
+    }
+    estimates.push_back(count);
+  }
   return fences;
 }
 
@@ -589,7 +607,8 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   for (const std::vector<std::uint32_t>& loop : loops) {
     for (std::size_t i = 0; i < loop.size(); ++i) segments.emplace_back(loop[i], loop[(i + 1) % loop.size()]);
   }
-  std::vector<Fence> fences = pieces_of(points, segments, size, options.piece_triangles);
+  std::vector<double> estimates;  // the pieces' predicted triangles
+  std::vector<Fence> fences = pieces_of(points, segments, size, options.piece_triangles, estimates);
   if (fences.size() == 1) return Advancer(points, segments, size, options, Fence{}).run();
 
   // The pieces' fronts, each from the boundary segments that meet its box, each advancing only
@@ -618,7 +637,8 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
     }
     FrontOptions piece_options = options;
     if (worker > 0) piece_options.monitor = &monitors[worker - 1];
-    Advancer advancer(points, near, worker == 0 ? size : sizes[worker - 1], piece_options, fences[k]);
+    Advancer advancer(points, near, worker == 0 ? size : sizes[worker - 1], piece_options, fences[k], {}, {},
+                      estimates[k]);
     parts[k].interior = advancer.run();
     if (!options.keep_triangles) parts[k].front = advancer.live_front();
   });
@@ -631,6 +651,11 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   // `all`, half-edges one piece after another), which the seams' front extends: a segment it
   // takes from a piece keeps its right half-edge.
   std::vector<Vec2> all = points;
+  {
+    std::size_t count = all.size();
+    for (const Piece& part : parts) count += part.interior.points.size();
+    all.reserve(count);
+  }
   Segments seams;
   std::vector<std::uint32_t> rights;
   FrontTriangulation formed;
@@ -672,6 +697,10 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
     all.insert(all.end(), parts[k].interior.points.begin(), parts[k].interior.points.end());
     add_stats(result.stats, parts[k].interior.stats);
     parts[k].interior.points = {};
+    // The piece's arrays, freed, are as large as what the merged ones take next: given back, the
+    // merged arrays grow into the same memory (at 1e6 the peak of the stage was 1.7 times the
+    // pieces' results without this).
+    detail::give_back_free_memory();
   }
   // The seams' front needs only the points on its front: the ends of its segments (no other
   // point can join a front but a new one). They are numbered in their order in `all`, so every

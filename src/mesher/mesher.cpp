@@ -69,7 +69,8 @@ struct SurfaceResult {
   std::vector<Vec2> points;
   std::vector<Triangle> triangles;
   // Per triangle, the triangle of this surface across each edge (Mesh::neighbours' convention,
-  // local ids, kNone on the surface's boundary); empty when not smoothed (no half-edges to read).
+  // local ids, kNone on the surface's boundary); empty when there were no half-edges to read
+  // (not smoothed, and not from the front's own triangles).
   std::vector<Triangle> neighbours;
   std::size_t interior_points = 0;
   int front_pieces = 1;
@@ -147,6 +148,7 @@ SurfaceResult mesh_surface(const SurfaceJob& job, const PlaneSurface& surface, c
   if (from_front && job.sweeps == 0) {
     HalfEdgeMesh::Parts parts = from_front->take();
     r.triangles = std::move(parts.triangles);
+    r.neighbours = std::move(parts.neighbours);
     points = std::move(parts.points);
   } else if (job.sweeps > 0) {
     // The points and triangles live in the half-edge copy while it is smoothed (a lower peak).
