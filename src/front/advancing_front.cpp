@@ -660,9 +660,9 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   std::vector<std::uint32_t> rights;
   FrontTriangulation formed;
   if (options.keep_triangles) {
-    // With room for the seams' triangles (a few per segment the pieces leave open; at 1e6 and
-    // 1e7 triangles about 2.5 per open segment, 1 % of the triangles), so that the arrays are not
-    // copied into larger ones at their largest.
+    // With room for the seams' triangles (a few per segment the pieces leave to the seams: 3.5
+    // at 1e6 and at 1e7, about 1 % of the triangles), so that the arrays are not copied into
+    // larger ones at their largest.
     std::size_t half_edges = 0, open = 0;
     for (const Piece& part : parts) {
       half_edges += part.interior.triangulation.origin.size();
