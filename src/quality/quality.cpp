@@ -142,20 +142,25 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size, int thre
   QualitySummary q;
   q.triangles = mesh.triangles.size();
   q.nodes = mesh.points.size();
-  // Unique undirected edges of the triangles (or the line elements of a 1D mesh), in increasing
-  // order of their key (min, max): the first edge of each group. The buckets (by smaller end) are
-  // visited in chunks of kChunk vertices.
+  const bool conformity = size != nullptr;
+  // The unique undirected edges. With the neighbour table (the mesher's meshes have it), each
+  // triangle's edges that have no neighbour or a neighbour of a higher number: every edge once,
+  // in triangle order, in chunks of kChunk triangles. Without it (a 1D mesh, or triangles alone),
+  // the edges grouped by their key (min, max), in increasing order: the first edge of each group,
+  // the buckets (by smaller end) in chunks of kChunk vertices.
+  const bool by_neighbours = !mesh.triangles.empty() && mesh.neighbours.size() == mesh.triangles.size();
   auto ends = [&mesh](std::size_t e) {
     if (mesh.triangles.empty()) return std::pair<std::uint32_t, std::uint32_t>{mesh.edges[e][0], mesh.edges[e][1]};
     const auto& t = mesh.triangles[e / 3];
     return std::pair<std::uint32_t, std::uint32_t>{t[e % 3], t[(e + 1) % 3]};
   };
-  const bool conformity = size != nullptr;
-  detail::EdgeBuckets buckets(mesh.triangles.empty() ? mesh.edges.size() : 3 * mesh.triangles.size(), ends);
+  detail::EdgeBuckets buckets(by_neighbours ? 0 : (mesh.triangles.empty() ? mesh.edges.size() : 3 * mesh.triangles.size()),
+                              ends);
 
-  // Chunks of triangles, then chunks of buckets, each summed on its own and combined in order.
+  // Chunks of triangles, then chunks of edges, each summed on its own and combined in order.
   const std::size_t triangle_chunks = detail::chunk_count(q.triangles, kChunk);
-  const std::size_t chunks = triangle_chunks + detail::chunk_count(buckets.bucket_count(), kChunk);
+  const std::size_t edge_chunks = by_neighbours ? triangle_chunks : detail::chunk_count(buckets.bucket_count(), kChunk);
+  const std::size_t chunks = triangle_chunks + edge_chunks;
   std::vector<Partial> partial(chunks);
   const std::size_t workers = detail::worker_count(threads, chunks);
   std::vector<SizeField> copies;  // worker w > 0 evaluates copies[w - 1] (fields are not shared)
@@ -185,17 +190,30 @@ QualitySummary measure_quality(const Mesh& mesh, const SizeField* size, int thre
       }
       pending = 0;
     };
+    auto edge = [&](std::uint32_t u, std::uint32_t v) {
+      ++p.edges;
+      if (!field) return;
+      Vec2 a = mesh.points[u], b = mesh.points[v];
+      lengths[pending] = distance(a, b);
+      midpoints[pending] = 0.5 * (a + b);
+      if (++pending == kBatch) flush();
+    };
     std::size_t first = (chunk - triangle_chunks) * kChunk;
-    buckets.for_each_group(first, std::min(buckets.bucket_count(), first + kChunk),
-                           [&](const std::uint32_t* group, const std::uint32_t*) {
-                             ++p.edges;
-                             if (!field) return;
-                             auto [u, v] = ends(*group);
-                             Vec2 a = mesh.points[u], b = mesh.points[v];
-                             lengths[pending] = distance(a, b);
-                             midpoints[pending] = 0.5 * (a + b);
-                             if (++pending == kBatch) flush();
-                           });
+    if (by_neighbours) {
+      for (std::size_t t = first; t < std::min(q.triangles, first + kChunk); ++t) {
+        const auto& corners = mesh.triangles[t];
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t across = mesh.neighbours[t][k];
+          if (across == kNone || across > t) edge(corners[(k + 1) % 3], corners[(k + 2) % 3]);
+        }
+      }
+    } else {
+      buckets.for_each_group(first, std::min(buckets.bucket_count(), first + kChunk),
+                             [&](const std::uint32_t* group, const std::uint32_t*) {
+                               auto [u, v] = ends(*group);
+                               edge(u, v);
+                             });
+    }
     if (pending > 0) flush();
   });
 

@@ -207,6 +207,39 @@ TEST(Mesher, SizeVarying1000To1) {
   EXPECT_GT(q.conformity_in_range, 0.9);
 }
 
+// The quality summary reads the unique edges off the neighbour table when the mesh has one, and
+// groups the edges itself otherwise: the same edges (every conformity figure the same, the mean
+// to the rounding of a sum in another order), on one front, in pieces and with two surfaces.
+TEST(Quality, TheSameEdgesFromTheNeighboursAsFromTheirGrouping) {
+  struct Case {
+    const char* name;
+    Model model;
+    double piece_triangles;
+  };
+  std::vector<Case> cases = {{"naca0012_f5", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 0},
+                             {"naca0012_f5 in pieces", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 200},
+                             {"two surfaces", model_of(kTwoSurfaces), 0}};
+  for (const Case& c : cases) {
+    Options options;
+    options.piece_triangles = c.piece_triangles;
+    MeshResult r = mesh(c.model, options);
+    ASSERT_EQ(r.mesh.neighbours.size(), r.mesh.triangles.size()) << c.name;
+    Mesh without = r.mesh;
+    without.neighbours.clear();
+    for (int threads : {1, 2}) {
+      QualitySummary a = measure_quality(r.mesh, &r.size, threads), b = measure_quality(without, &r.size, threads);
+      EXPECT_EQ(a.edges, b.edges) << c.name;
+      EXPECT_GT(a.edges, r.mesh.triangles.size()) << c.name;
+      EXPECT_EQ(a.conformity_in_range, b.conformity_in_range) << c.name;
+      EXPECT_EQ(a.conformity_min, b.conformity_min) << c.name;
+      EXPECT_EQ(a.conformity_max, b.conformity_max) << c.name;
+      EXPECT_NEAR(a.conformity_mean, b.conformity_mean, 1e-12) << c.name;
+      EXPECT_EQ(a.alpha_min, b.alpha_min) << c.name;
+      EXPECT_EQ(a.alpha_mean, b.alpha_mean) << c.name;
+    }
+  }
+}
+
 TEST(Mesher, BoundaryOnlyStopsAfterStageOne) {
   Model model = read_geo_file(testing::shared_case("naca0012_f5.geo")).model;
   Options options;
