@@ -207,19 +207,21 @@ TEST(Mesher, SizeVarying1000To1) {
   EXPECT_GT(q.conformity_in_range, 0.9);
 }
 
+// A model and the --piece-triangles to mesh it with.
+struct PiecesCase {
+  std::string name;
+  Model model;
+  double piece_triangles;
+};
+
 // The quality summary reads the unique edges off the neighbour table when the mesh has one, and
 // groups the edges itself otherwise: the same edges (every conformity figure the same, the mean
 // to the rounding of a sum in another order), on one front, in pieces and with two surfaces.
 TEST(Quality, TheSameEdgesFromTheNeighboursAsFromTheirGrouping) {
-  struct Case {
-    const char* name;
-    Model model;
-    double piece_triangles;
-  };
-  std::vector<Case> cases = {{"naca0012_f5", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 0},
-                             {"naca0012_f5 in pieces", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 200},
-                             {"two surfaces", model_of(kTwoSurfaces), 0}};
-  for (const Case& c : cases) {
+  std::vector<PiecesCase> cases = {{"naca0012_f5", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 0},
+                                   {"naca0012_f5 in pieces", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 200},
+                                   {"two surfaces", model_of(kTwoSurfaces), 0}};
+  for (const PiecesCase& c : cases) {
     Options options;
     options.piece_triangles = c.piece_triangles;
     MeshResult r = mesh(c.model, options);
@@ -526,15 +528,11 @@ TEST(FrontPieces, SmallDomainsKeepOneFront) {
 // The pieces' meshes are valid, as good as one front's, and the same bytes on any number of
 // threads; also where the pieces are narrower than the elements (everything is left to the seams).
 TEST(FrontPieces, ValidMeshesAsGoodAsOneFront) {
-  struct Case {
-    std::string name;
-    Model model;
-    double piece_triangles;
-  };
-  std::vector<Case> cases = {{"naca0012_f5", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 200},
-                             {"naca0012_f6", read_geo_file(testing::shared_case("naca0012_f6.geo")).model, 300},
-                             {"square, pieces narrower than the elements", model_of(kSquare), 10}};
-  for (const Case& c : cases) {
+  std::vector<PiecesCase> cases = {
+      {"naca0012_f5", read_geo_file(testing::shared_case("naca0012_f5.geo")).model, 200},
+      {"naca0012_f6", read_geo_file(testing::shared_case("naca0012_f6.geo")).model, 300},
+      {"square, pieces narrower than the elements", model_of(kSquare), 10}};
+  for (const PiecesCase& c : cases) {
     Options one;
     one.piece_triangles = 0;
     QualitySummary single = measure_quality(mesh(c.model, one).mesh, nullptr);
