@@ -159,16 +159,18 @@ class Advancer {
     result.stats = stats_;
     if (options_.keep_triangles) {
       result.triangulation = std::move(formed_);
-      result.triangulation.open.clear();
-      for (std::uint32_t s : front_.live_segments()) result.triangulation.open.push_back({front_.a(s), front_.b(s), right_[s]});
+      result.triangulation.open = open_front();
     }
     return result;
   }
 
-  // The live front segments (after run), in increasing id order.
-  Segments live_front() const {
-    Segments out;
-    for (std::uint32_t s : front_.live_segments()) out.emplace_back(front_.a(s), front_.b(s));
+  // The live front segments (after run), in increasing id order, with their right half-edges
+  // (kNone without keep_triangles).
+  std::vector<FrontTriangulation::Open> open_front() const {
+    std::vector<FrontTriangulation::Open> out;
+    for (std::uint32_t s : front_.live_segments()) {
+      out.push_back({front_.a(s), front_.b(s), options_.keep_triangles ? right_[s] : kNone});
+    }
     return out;
   }
 
@@ -616,11 +618,7 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   // that does not meet the box never is), so the pieces are independent (a worker thread each,
   // with its own copy of the size field and the monitor).
   const std::size_t pieces = fences.size();
-  struct Piece {
-    InteriorPoints interior;
-    Segments front;
-  };
-  std::vector<Piece> parts(pieces);
+  std::vector<InteriorPoints> parts(pieces);
   const std::size_t workers = detail::worker_count(options.threads, pieces);
   std::vector<SizeField> sizes(workers - 1, size);
   std::vector<RunMonitor> monitors;
@@ -639,8 +637,9 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
     if (worker > 0) piece_options.monitor = &monitors[worker - 1];
     Advancer advancer(points, near, worker == 0 ? size : sizes[worker - 1], piece_options, fences[k], {}, {},
                       estimates[k]);
-    parts[k].interior = advancer.run();
-    if (!options.keep_triangles) parts[k].front = advancer.live_front();
+    parts[k] = advancer.run();
+    // What the piece left open, whether or not its triangles are kept.
+    if (!options.keep_triangles) parts[k].triangulation.open = advancer.open_front();
   });
 
   // One front of what is left: a segment made in a piece lies inside it, and a boundary segment
@@ -653,7 +652,7 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
   std::vector<Vec2> all = points;
   {
     std::size_t count = all.size();
-    for (const Piece& part : parts) count += part.interior.points.size();
+    for (const InteriorPoints& part : parts) count += part.points.size();
     all.reserve(count);
   }
   Segments seams;
@@ -664,9 +663,9 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
     // at 1e6 and at 1e7, about 1 % of the triangles), so that the arrays are not copied into
     // larger ones at their largest.
     std::size_t half_edges = 0, open = 0;
-    for (const Piece& part : parts) {
-      half_edges += part.interior.triangulation.origin.size();
-      open += part.interior.triangulation.open.size();
+    for (const InteriorPoints& part : parts) {
+      half_edges += part.triangulation.origin.size();
+      open += part.triangulation.open.size();
     }
     const std::size_t room = 3 * std::max(8 * open, half_edges / 3 / 50);
     formed.origin.reserve(half_edges + room);
@@ -677,26 +676,23 @@ InteriorPoints place_interior_points(const std::vector<Vec2>& points,
     const std::uint32_t first_new = static_cast<std::uint32_t>(points.size());
     const std::uint32_t offset = static_cast<std::uint32_t>(all.size());
     auto global = [&](std::uint32_t id) { return id < first_new ? id : id - first_new + offset; };
-    auto at = [&](std::uint32_t id) { return id < first_new ? points[id] : parts[k].interior.points[id - first_new]; };
-    FrontTriangulation& piece = parts[k].interior.triangulation;
+    auto at = [&](std::uint32_t id) { return id < first_new ? points[id] : parts[k].points[id - first_new]; };
+    // The piece's triangles (none without keep_triangles) and the segments it left open that
+    // it owns.
+    FrontTriangulation& piece = parts[k].triangulation;
     const auto edge_offset = static_cast<std::uint32_t>(formed.origin.size());
     auto edge = [edge_offset](std::uint32_t e) { return e == kNone ? kNone : e + edge_offset; };
-    if (options.keep_triangles) {
-      for (std::uint32_t v : piece.origin) formed.origin.push_back(global(v));
-      for (std::uint32_t e : piece.twin) formed.twin.push_back(edge(e));
-      for (const FrontTriangulation::Open& o : piece.open) {
-        if (!fences[k].owns(0.5 * (at(o.a) + at(o.b)))) continue;
-        seams.emplace_back(global(o.a), global(o.b));
-        rights.push_back(edge(o.right));
-      }
-      piece = {};
+    for (std::uint32_t v : piece.origin) formed.origin.push_back(global(v));
+    for (std::uint32_t e : piece.twin) formed.twin.push_back(edge(e));
+    for (const FrontTriangulation::Open& o : piece.open) {
+      if (!fences[k].owns(0.5 * (at(o.a) + at(o.b)))) continue;
+      seams.emplace_back(global(o.a), global(o.b));
+      rights.push_back(edge(o.right));
     }
-    for (auto [a, b] : parts[k].front) {
-      if (fences[k].owns(0.5 * (at(a) + at(b)))) seams.emplace_back(global(a), global(b));
-    }
-    all.insert(all.end(), parts[k].interior.points.begin(), parts[k].interior.points.end());
-    add_stats(result.stats, parts[k].interior.stats);
-    parts[k].interior.points = {};
+    piece = {};
+    all.insert(all.end(), parts[k].points.begin(), parts[k].points.end());
+    add_stats(result.stats, parts[k].stats);
+    parts[k].points = {};
     // The piece's arrays, freed, are as large as what the merged ones take next: given back, the
     // merged arrays grow into the same memory (at 1e6 the peak of the stage was 1.7 times the
     // pieces' results without this).

@@ -758,11 +758,12 @@ def test_triangulator_keyword():
     naca = naca_path()
     # The default is the front's own triangles; every triangulator gives the same mesh here.
     default = frontmesh.mesh(naca)
-    for name in ["front", "incremental", "frontal"]:
+    assert np.array_equal(frontmesh.mesh(naca, triangulator="front").triangles, default.triangles)
+    in_pieces = frontmesh.mesh(naca, triangulator="front", piece_triangles=200)
+    for name in ["incremental", "frontal"]:
         other = frontmesh.mesh(naca, triangulator=name, piece_triangles=200)
-        reference = frontmesh.mesh(naca, triangulator="front", piece_triangles=200)
-        assert np.array_equal(other.points, reference.points), name
-        assert np.array_equal(other.triangles, reference.triangles), name
+        assert np.array_equal(other.points, in_pieces.points), name
+        assert np.array_equal(other.triangles, in_pieces.triangles), name
         m = frontmesh.mesh(naca, triangulator=name)
         assert np.array_equal(m.points, default.points) and np.array_equal(m.triangles, default.triangles), name
     with pytest.raises(frontmesh.UsageError, match='use incremental, frontal or front'):
